@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// placeholder, replaced by the real command line
+int main() { return 0; }

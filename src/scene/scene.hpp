@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// A validated scene: what a scene file describes, in SI units, with every default resolved.
+// The parser (scene/scene_parser.hpp) is the only code that knows about TOML; everything after it
+// works on these plain structs.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mpsfsi {
+
+/// A point or vector with up to three components; only the first `dimension` are used.
+using Point = std::array<Real, 3>;
+
+/// Geometry of one body. Which fields apply depends on `type`.
+struct ShapeSpec {
+  enum class Type { Box, Polygon, Tank };
+  Type type = Type::Box;
+  // Box: particles on the lattice with min <= x < max (componentwise) — the region [min, max].
+  Point min_m{};
+  Point max_m{};
+  // Polygon (2D: closed outline, vertices in order, either orientation; 3D: the outline in x-y
+  // extruded over z in [min_m[2], max_m[2]]).
+  std::vector<Point> vertices_m;
+  // Tank: a rigid container whose inner (fluid-facing) box is [min_m, max_m]; wall_layers wall
+  // particles and dummy_layers dummy particles are laid outside it; the top (max along the last
+  // axis) is open when open_top.
+  bool open_top = true;
+  int wall_layers = 1;
+  int dummy_layers = 2;
+};
+
+enum class BodyKind { Fluid, Solid, Wall };
+
+struct BodySpec {
+  std::string name;
+  BodyKind kind = BodyKind::Fluid;
+  ShapeSpec shape;
+  Point velocity_m_s{};  ///< initial velocity
+  std::string material;  ///< solid material preset or name of a [material.NAME] table; empty for fluid/wall
+  int source_line = 0;   ///< line of the [[body]] header in the scene file, for messages
+};
+
+struct ProbeSpec {
+  enum class Quantity { Pressure, Velocity, Displacement, Force };
+  std::string name;        ///< column name in probes.csv
+  Quantity quantity = Quantity::Pressure;
+  Point position_m{};      ///< probe point
+  Real radius_m = 0;       ///< averaging radius (0: one particle lattice spacing)
+  int source_line = 0;
+};
+
+struct OutputSpec {
+  Real interval_s = 0;               ///< VTK + probe output interval (0: only first and last)
+  Real probe_interval_s = 0;         ///< probes.csv sampling interval (0: every step)
+  bool vtk = true;
+  Real checkpoint_interval_s = 0;    ///< 0: checkpoint only at the end
+  int checkpoints_kept = 3;          ///< keep at most this many checkpoint files
+};
+
+struct TimeStepSpec {
+  Real courant_number = 0.2;         ///< C in dt <= C l0 / |u|max
+  Real acceleration_factor = 0.25;   ///< c in dt <= c sqrt(l0 / |a|max)
+  Real max_dt_s = 1e-3;              ///< user cap on the step
+  Real initial_dt_s = 0;             ///< 0: derived from gravity and the cap
+};
+
+/// MPS kernel choices (shared by fluid and solid).
+struct MpsSpec {
+  std::string weight = "koshizuka_oka";  ///< "koshizuka_oka" (re/r - 1) or "lee" (Lee et al. 2011 non-singular)
+  Real re_number_density_l0 = 2.1;       ///< influence radius of number density / surface detection, in l0
+  Real re_gradient_l0 = 2.1;             ///< influence radius of the gradient, in l0
+  Real re_laplacian_l0 = 2.1;            ///< influence radius of the Laplacian, in l0
+};
+
+/// Fluid model (present only when the scene has a [fluid] table).
+struct FluidSpec {
+  Real density_kg_m3 = 1000;
+  Real kinematic_viscosity_m2_s = 1e-6;
+};
+
+/// Solid material (present only for scenes with solid bodies).
+struct MaterialSpec {
+  std::string name;
+  Real youngs_modulus_pa = 0;
+  Real poisson_ratio = 0;
+  Real density_kg_m3 = 0;
+};
+
+struct Scene {
+  std::string file;                 ///< path of the scene file (for messages)
+  std::string name;
+  int dimension = 2;
+  Real particle_spacing_m = 0;      ///< l0
+  Real end_time_s = 0;
+  Point gravity_m_s2{};
+  Point domain_min_m{};
+  Point domain_max_m{};
+  TimeStepSpec time_step;
+  MpsSpec mps;
+  std::optional<FluidSpec> fluid;
+  std::vector<MaterialSpec> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<ProbeSpec> probes;
+  OutputSpec output;
+  std::string resolved_toml;        ///< the scene with every default filled in, as TOML text
+};
+
+}  // namespace mpsfsi
