@@ -24,7 +24,8 @@ struct ShapeSpec {
   Point min_m{};
   Point max_m{};
   // Polygon (2D: closed outline, vertices in order, either orientation; 3D: the outline in x-y
-  // extruded over z in [min_m[2], max_m[2]]).
+  // extruded over z in [min_m[2], max_m[2]]). The parser sets min_m/max_m x-y to the outline's
+  // bounding box.
   std::vector<Point> vertices_m;
   // Tank: a rigid container whose inner (fluid-facing) box is [min_m, max_m]; wall_layers wall
   // particles and dummy_layers dummy particles are laid outside it; the top (max along the last
@@ -32,6 +33,8 @@ struct ShapeSpec {
   bool open_top = true;
   int wall_layers = 1;
   int dummy_layers = 2;
+
+  friend bool operator==(const ShapeSpec&, const ShapeSpec&) = default;
 };
 
 enum class BodyKind { Fluid, Solid, Wall };
@@ -43,6 +46,8 @@ struct BodySpec {
   Point velocity_m_s{};  ///< initial velocity
   std::string material;  ///< solid material preset or name of a [material.NAME] table; empty for fluid/wall
   int source_line = 0;   ///< line of the [[body]] header in the scene file, for messages
+
+  friend bool operator==(const BodySpec&, const BodySpec&) = default;
 };
 
 struct ProbeSpec {
@@ -52,6 +57,8 @@ struct ProbeSpec {
   Point position_m{};      ///< probe point
   Real radius_m = 0;       ///< averaging radius (0: one particle lattice spacing)
   int source_line = 0;
+
+  friend bool operator==(const ProbeSpec&, const ProbeSpec&) = default;
 };
 
 struct OutputSpec {
@@ -60,6 +67,8 @@ struct OutputSpec {
   bool vtk = true;
   Real checkpoint_interval_s = 0;    ///< 0: checkpoint only at the end
   int checkpoints_kept = 3;          ///< keep at most this many checkpoint files
+
+  friend bool operator==(const OutputSpec&, const OutputSpec&) = default;
 };
 
 struct TimeStepSpec {
@@ -67,6 +76,8 @@ struct TimeStepSpec {
   Real acceleration_factor = 0.25;   ///< c in dt <= c sqrt(l0 / |a|max)
   Real max_dt_s = 1e-3;              ///< user cap on the step
   Real initial_dt_s = 0;             ///< 0: derived from gravity and the cap
+
+  friend bool operator==(const TimeStepSpec&, const TimeStepSpec&) = default;
 };
 
 /// MPS kernel choices (shared by fluid and solid).
@@ -75,12 +86,16 @@ struct MpsSpec {
   Real re_number_density_l0 = 2.1;       ///< influence radius of number density / surface detection, in l0
   Real re_gradient_l0 = 2.1;             ///< influence radius of the gradient, in l0
   Real re_laplacian_l0 = 2.1;            ///< influence radius of the Laplacian, in l0
+
+  friend bool operator==(const MpsSpec&, const MpsSpec&) = default;
 };
 
 /// Fluid model (present only when the scene has a [fluid] table).
 struct FluidSpec {
   Real density_kg_m3 = 1000;
   Real kinematic_viscosity_m2_s = 1e-6;
+
+  friend bool operator==(const FluidSpec&, const FluidSpec&) = default;
 };
 
 /// Solid material (present only for scenes with solid bodies).
@@ -89,6 +104,8 @@ struct MaterialSpec {
   Real youngs_modulus_pa = 0;
   Real poisson_ratio = 0;
   Real density_kg_m3 = 0;
+
+  friend bool operator==(const MaterialSpec&, const MaterialSpec&) = default;
 };
 
 struct Scene {
@@ -108,6 +125,8 @@ struct Scene {
   std::vector<ProbeSpec> probes;
   OutputSpec output;
   std::string resolved_toml;        ///< the scene with every default filled in, as TOML text
+
+  friend bool operator==(const Scene&, const Scene&) = default;
 };
 
 }  // namespace mpsfsi

@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: MIT
+#include "core/geometry.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mpsfsi {
+
+namespace {
+
+/// Lattice indices k with (k + 1/2) l0 in [lo, hi).
+std::pair<long long, long long> lattice_index_range(Real lo, Real hi, Real l0) {
+  // Small tolerance so that faces on exact multiples of l0 behave as intended despite rounding.
+  const Real eps = 1e-9;
+  const auto first = static_cast<long long>(std::ceil(lo / l0 - 0.5 - eps));
+  const auto last = static_cast<long long>(std::ceil(hi / l0 - 0.5 - eps)) - 1;
+  return {first, last};
+}
+
+Real lattice_coordinate(long long k, Real l0) { return (static_cast<Real>(k) + 0.5) * l0; }
+
+void check_spacing(Real l0) {
+  if (!(l0 > 0) || !std::isfinite(l0)) throw std::invalid_argument("particle spacing l0 must be > 0");
+}
+
+/// Call fn(point) for every lattice point in the box [lo, hi).
+template <int Dim, class Fn>
+void for_each_lattice_point(const Vec<Dim>& lo, const Vec<Dim>& hi, Real l0, Fn&& fn) {
+  std::array<std::pair<long long, long long>, 3> r{};
+  for (int d = 0; d < Dim; ++d) r[d] = lattice_index_range(lo[d], hi[d], l0);
+  for (int d = Dim; d < 3; ++d) r[d] = {0, 0};
+  Vec<Dim> p;
+  for (long long k2 = r[2].first; k2 <= r[2].second; ++k2)
+    for (long long k1 = r[1].first; k1 <= r[1].second; ++k1)
+      for (long long k0 = r[0].first; k0 <= r[0].second; ++k0) {
+        p[0] = lattice_coordinate(k0, l0);
+        p[1] = lattice_coordinate(k1, l0);
+        if constexpr (Dim == 3) p[2] = lattice_coordinate(k2, l0);
+        fn(p);
+      }
+}
+
+bool point_in_polygon(std::span<const Vec<2>> v, const Vec<2>& p) {
+  // Even-odd rule by ray casting along +x.
+  bool inside = false;
+  const std::size_t n = v.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec<2>& a = v[i];
+    const Vec<2>& b = v[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const Real x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+Real segment_distance(const Vec<2>& a, const Vec<2>& b, const Vec<2>& p) {
+  const Vec<2> ab = b - a;
+  const Real len2 = ab.squaredNorm();
+  const Real t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+void polygon_bounds(std::span<const Vec<2>> v, Vec<2>& lo, Vec<2>& hi) {
+  lo = Vec<2>::Constant(std::numeric_limits<Real>::infinity());
+  hi = -lo;
+  for (const auto& p : v) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+}
+
+Real cross(const Vec<2>& a, const Vec<2>& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool segments_intersect(const Vec<2>& p1, const Vec<2>& p2, const Vec<2>& q1, const Vec<2>& q2) {
+  const Real d1 = cross(q2 - q1, p1 - q1), d2 = cross(q2 - q1, p2 - q1);
+  const Real d3 = cross(p2 - p1, q1 - p1), d4 = cross(p2 - p1, q2 - p1);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+}  // namespace
+
+template <int Dim>
+std::vector<Vec<Dim>> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, Real l0) {
+  check_spacing(l0);
+  std::vector<Vec<Dim>> out;
+  for_each_lattice_point<Dim>(min, max, l0, [&](const Vec<Dim>& p) { out.push_back(p); });
+  return out;
+}
+
+Real polygon_signed_distance(std::span<const Vec<2>> v, const Vec<2>& p) {
+  Real d = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) d = std::min(d, segment_distance(v[j], v[i], p));
+  return point_in_polygon(v, p) ? -d : d;
+}
+
+bool polygon_is_simple(std::span<const Vec<2>> v) {
+  const std::size_t n = v.size();
+  if (n < 3) return false;
+  Real area2 = 0;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) area2 += cross(v[j], v[i]);
+  if (std::abs(area2) <= 0) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = i + 1; k < n; ++k) {
+      const bool adjacent = k == i + 1 || (i == 0 && k == n - 1);
+      if (adjacent) continue;
+      if (segments_intersect(v[i], v[(i + 1) % n], v[k], v[(k + 1) % n])) return false;
+    }
+  return true;
+}
+
+template <int Dim>
+std::vector<Vec<Dim>> fill_polygon(std::span<const Vec<2>> vertices, Real l0, Real z_min, Real z_max) {
+  check_spacing(l0);
+  if (vertices.size() < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
+  Vec<2> lo2, hi2;
+  polygon_bounds(vertices, lo2, hi2);
+  Vec<Dim> lo, hi;
+  lo.template head<2>() = lo2;
+  hi.template head<2>() = hi2;
+  if constexpr (Dim == 3) {
+    lo[2] = z_min;
+    hi[2] = z_max;
+  }
+  std::vector<Vec<Dim>> out;
+  for_each_lattice_point<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
+    // Strictly inside: points on the outline (possible on slanted edges) are left out.
+    if (polygon_signed_distance(vertices, p.template head<2>()) < -1e-9 * l0) out.push_back(p);
+  });
+  return out;
+}
+
+template <int Dim>
+BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner_max, Real l0, int wall_layers,
+                                int dummy_layers, bool open_top) {
+  check_spacing(l0);
+  if (wall_layers < 0 || dummy_layers < 0) throw std::invalid_argument("layer counts must be >= 0");
+  const int layers = wall_layers + dummy_layers;
+  const Real thick = layers * l0;
+  Vec<Dim> lo = inner_min - Vec<Dim>::Constant(thick);
+  Vec<Dim> hi = inner_max + Vec<Dim>::Constant(thick);
+  if (open_top) hi[Dim - 1] = inner_max[Dim - 1];
+  BoundaryLayers<Dim> out;
+  for_each_lattice_point<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
+    // Chebyshev distance outside the inner box; 0 inside.
+    Real depth = 0;
+    for (int d = 0; d < Dim; ++d) {
+      if (open_top && d == Dim - 1) {
+        depth = std::max(depth, inner_min[d] - p[d]);
+      } else {
+        depth = std::max({depth, inner_min[d] - p[d], p[d] - inner_max[d]});
+      }
+    }
+    if (depth <= 0) return;
+    const int layer = static_cast<int>(std::ceil(depth / l0 - 1e-9));  // 1 = first layer behind the face
+    if (layer <= wall_layers) {
+      out.wall.push_back(p);
+    } else if (layer <= layers) {
+      out.dummy.push_back(p);
+    }
+  });
+  return out;
+}
+
+template <int Dim>
+BoundaryLayers<Dim> polygon_layers(std::span<const Vec<2>> vertices, Real l0, int wall_layers, Real z_min,
+                                   Real z_max) {
+  BoundaryLayers<Dim> out;
+  for (const auto& p : fill_polygon<Dim>(vertices, l0, z_min, z_max)) {
+    const Real depth = -polygon_signed_distance(vertices, p.template head<2>());
+    if (depth <= wall_layers * l0) {
+      out.wall.push_back(p);
+    } else {
+      out.dummy.push_back(p);
+    }
+  }
+  return out;
+}
+
+template std::vector<Vec<2>> fill_box<2>(const Vec<2>&, const Vec<2>&, Real);
+template std::vector<Vec<3>> fill_box<3>(const Vec<3>&, const Vec<3>&, Real);
+template std::vector<Vec<2>> fill_polygon<2>(std::span<const Vec<2>>, Real, Real, Real);
+template std::vector<Vec<3>> fill_polygon<3>(std::span<const Vec<2>>, Real, Real, Real);
+template BoundaryLayers<2> tank_layers<2>(const Vec<2>&, const Vec<2>&, Real, int, int, bool);
+template BoundaryLayers<3> tank_layers<3>(const Vec<3>&, const Vec<3>&, Real, int, int, bool);
+template BoundaryLayers<2> polygon_layers<2>(std::span<const Vec<2>>, Real, int, Real, Real);
+template BoundaryLayers<3> polygon_layers<3>(std::span<const Vec<2>>, Real, int, Real, Real);
+
+}  // namespace mpsfsi

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// Geometry fill: particles on the square (2D) / cubic (3D) lattice of spacing l0.
+//
+// Lattice convention: every fill uses the global lattice x = (k + 1/2) l0 (k integer, per axis), so
+// bodies filled separately line up, and a box [min, max] whose faces lie on multiples of l0 holds
+// exactly (max - min)/l0 particles per axis, each at l0/2 from the faces.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace mpsfsi {
+
+/// Lattice points inside the box min <= x < max (componentwise).
+template <int Dim>
+std::vector<Vec<Dim>> fill_box(const Vec<Dim>& min, const Vec<Dim>& max, Real l0);
+
+/// 2D: lattice points strictly inside a closed polygon (vertices in order, either orientation;
+/// the closing edge is implicit). 3D: the polygon in the x-y plane extruded over z in [z_min, z_max).
+template <int Dim>
+std::vector<Vec<Dim>> fill_polygon(std::span<const Vec<2>> vertices, Real l0, Real z_min = 0, Real z_max = 0);
+
+/// Layers of a rigid boundary, sorted by depth: the first `wall_layers` lattice layers behind the
+/// fluid-facing surface are wall particles (PPE unknowns), the next `dummy_layers` are dummies.
+template <int Dim>
+struct BoundaryLayers {
+  std::vector<Vec<Dim>> wall;
+  std::vector<Vec<Dim>> dummy;
+};
+
+/// A rectangular tank whose inner (fluid-facing) box is [inner_min, inner_max]: layers are laid
+/// outside the inner box (corners included, Chebyshev distance), up to inner_max along the last
+/// axis when open_top, all round otherwise.
+template <int Dim>
+BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner_max, Real l0, int wall_layers,
+                                int dummy_layers, bool open_top);
+
+/// A rigid polygonal body (2D) or extruded polygon (3D): lattice points inside it; those within
+/// wall_layers*l0 of its outline are wall particles, the rest dummies.
+template <int Dim>
+BoundaryLayers<Dim> polygon_layers(std::span<const Vec<2>> vertices, Real l0, int wall_layers, Real z_min = 0,
+                                   Real z_max = 0);
+
+/// Signed distance from p to a closed polygon outline: negative inside, positive outside.
+Real polygon_signed_distance(std::span<const Vec<2>> vertices, const Vec<2>& p);
+
+/// True when the polygon has >= 3 vertices, non-zero area and no two non-adjacent edges intersect.
+bool polygon_is_simple(std::span<const Vec<2>> vertices);
+
+}  // namespace mpsfsi

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// Parameters of the incompressible (projection) MPS fluid. Every member carries its SI unit in its
+// name (or is dimensionless); docs/fluid.md gives the formula, paper and test behind each one.
+#pragma once
+
+#include "core/mps_operators.hpp"
+#include "core/types.hpp"
+#include "core/weight.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace mpsfsi {
+
+/// Right-hand side of the pressure Poisson equation.
+enum class PpeSource {
+  /// Tanaka & Masunaga (2010): (1-gamma)(rho/dt) div u* - gamma (rho/dt^2)(n* - n0)/n0.
+  Mixed,
+  /// Khayyer & Gotoh (2009) higher-order source -(rho/(n0 dt)) Dn/Dt* plus the error-compensating
+  /// terms of Khayyer & Gotoh (2011) (ECS), evaluated at the start of the step.
+  HsEcs,
+};
+
+/// Second test that confirms a free-surface candidate (n* < beta n0).
+enum class SurfaceConfirmation {
+  NeighborCount,      ///< N_i < ratio N0 (Lee et al. 2011)
+  CentroidDeviation,  ///< NPCD |sum w r_ij / sum w| > delta l0 (Tsukamoto et al. 2016)
+  None,               ///< number density alone (Koshizuka & Oka 1996)
+};
+
+/// Scalar pair difference of the pressure gradient in the corrector.
+enum class PressureGradientForm {
+  /// (p_i + p_j) - (phat_i + phat_j): CMPS, Khayyer & Gotoh (2008). Pair force equal and opposite.
+  Antisymmetric,
+  /// p_i + p_j: the antisymmetric form without the local-minimum shift (Oochi et al. 2010 form,
+  /// "symmetric sum"); first-order consistent on a regular lattice. Pair force equal and opposite.
+  SymmetricSum,
+  /// p_j - phat_i: Koshizuka & Oka (1996). Not antisymmetric.
+  Original,
+  /// (p_j - p_i) C_i r_ij: gradient correction GC, Khayyer & Gotoh (2011); falls back to Original
+  /// where C_i is ill-conditioned. Exact for linear p; not antisymmetric.
+  Corrected,
+};
+
+enum class PpePreconditioner { Jacobi, IncompleteCholesky };
+
+inline PpeSource parse_ppe_source(std::string_view s) {
+  if (s == "mixed") return PpeSource::Mixed;
+  if (s == "hs_ecs") return PpeSource::HsEcs;
+  throw std::invalid_argument("unknown PPE source '" + std::string(s) + "' (expected \"mixed\" or \"hs_ecs\")");
+}
+inline LaplacianForm parse_laplacian_form(std::string_view s) {
+  if (s == "standard") return LaplacianForm::Standard;
+  if (s == "hl") return LaplacianForm::HigherOrder;
+  throw std::invalid_argument("unknown Laplacian '" + std::string(s) + "' (expected \"standard\" or \"hl\")");
+}
+inline SurfaceConfirmation parse_surface_confirmation(std::string_view s) {
+  if (s == "neighbor_count") return SurfaceConfirmation::NeighborCount;
+  if (s == "npcd") return SurfaceConfirmation::CentroidDeviation;
+  if (s == "none") return SurfaceConfirmation::None;
+  throw std::invalid_argument("unknown surface confirmation '" + std::string(s) +
+                              "' (expected \"neighbor_count\", \"npcd\" or \"none\")");
+}
+inline PressureGradientForm parse_pressure_gradient_form(std::string_view s) {
+  if (s == "cmps") return PressureGradientForm::Antisymmetric;
+  if (s == "symmetric_sum") return PressureGradientForm::SymmetricSum;
+  if (s == "original") return PressureGradientForm::Original;
+  if (s == "gc") return PressureGradientForm::Corrected;
+  throw std::invalid_argument("unknown pressure gradient '" + std::string(s) +
+                              "' (expected \"cmps\", \"symmetric_sum\", \"original\" or \"gc\")");
+}
+inline PpePreconditioner parse_ppe_preconditioner(std::string_view s) {
+  if (s == "jacobi") return PpePreconditioner::Jacobi;
+  if (s == "ic") return PpePreconditioner::IncompleteCholesky;
+  throw std::invalid_argument("unknown PPE preconditioner '" + std::string(s) + "' (expected \"jacobi\" or \"ic\")");
+}
+
+struct FluidParams {
+  // ---- material -----------------------------------------------------------------------------------
+  Real density_kg_m3 = 1000;                ///< rho
+  Real kinematic_viscosity_m2_s = 1e-6;     ///< nu; 0 switches the viscous term off
+  std::array<Real, 3> gravity_m_s2{0, -9.81, 0};  ///< g; only the first Dim components are used
+
+  // ---- kernels (radii in units of l0) ------------------------------------------------------------------
+  WeightFunction weight = WeightFunction::KoshizukaOka;
+  Real re_number_density_l0 = 2.1;  ///< number density, neighbour count, surface detection, Dn/Dt
+  Real re_gradient_l0 = 2.1;        ///< pressure gradient, velocity divergence
+  Real re_laplacian_l0 = 2.1;       ///< PPE matrix and viscous term
+
+  // ---- PPE ------------------------------------------------------------------------------------------
+  LaplacianForm laplacian = LaplacianForm::Standard;
+  PpeSource source = PpeSource::Mixed;
+  Real mixed_source_gamma = 0.01;        ///< gamma of the Tanaka-Masunaga source (0 < gamma <= 1)
+  Real compressibility_1_pa = 1e-9;      ///< alpha_c: adds -alpha_c rho/dt^2 p_i to the PPE row [1/Pa]
+  Real ppe_relative_tolerance = 1e-8;    ///< stop when |b - A p| <= tol |b|
+  int ppe_max_iterations = 20000;        ///< safety limit; reaching it is non-convergence
+  PpePreconditioner preconditioner = PpePreconditioner::IncompleteCholesky;
+  bool fail_on_ppe_nonconvergence = true;  ///< throw NumericalFailure instead of only reporting it
+  bool clamp_negative_pressure = true;     ///< p < 0 -> 0 after the solve (same p for all forces)
+
+  // ---- free surface ------------------------------------------------------------------------------------
+  Real surface_number_density_ratio = 0.97;  ///< beta: candidate when n* < beta n0 (0.98 usual in 3D)
+  SurfaceConfirmation surface_confirmation = SurfaceConfirmation::NeighborCount;
+  Real surface_neighbor_ratio = 0.85;        ///< confirmed when N_i < ratio N0
+  Real surface_centroid_deviation_l0 = 0.2;  ///< NPCD: confirmed when deviation > this * l0
+  int isolated_neighbor_count = 4;           ///< fluid with fewer neighbours (within re_n) is isolated
+
+  // ---- collision (Lee et al. 2011) --------------------------------------------------------------------
+  bool collision = true;
+  Real collision_distance_l0 = 0.85;  ///< pairs closer than this * l0 that approach collide
+  Real collision_coefficient = 0.2;   ///< k: fraction of the approach velocity removed (pair)
+  bool collision_with_boundaries = true;  ///< fluid also collides with wall/dummy/solid (they receive nothing)
+
+  // ---- pressure gradient -----------------------------------------------------------------------------
+  PressureGradientForm gradient = PressureGradientForm::Antisymmetric;
+  Real gc_min_rcond = 0.2;  ///< GC: reciprocal condition number below which C_i falls back to d I
+
+  // ---- neighbour list ----------------------------------------------------------------------------------
+  /// Search radius = max re + skin, skin = skin_safety * 2 * dt * (max|u^n| + dt |g|); the list is
+  /// rebuilt at r* when the predicted displacement exceeds skin / 2.
+  Real neighbor_skin_safety = 1.5;
+
+  /// Throws std::invalid_argument naming the first bad value.
+  void validate() const {
+    auto bad = [](const std::string& what) { throw std::invalid_argument("fluid parameters: " + what); };
+    if (!(density_kg_m3 > 0)) bad("density_kg_m3 must be > 0");
+    if (!(kinematic_viscosity_m2_s >= 0)) bad("kinematic_viscosity_m2_s must be >= 0");
+    if (!(re_number_density_l0 > 1) || !(re_gradient_l0 > 1) || !(re_laplacian_l0 > 1))
+      bad("kernel radii re/l0 must be > 1 (typical 2.1 - 4.0)");
+    if (!(mixed_source_gamma >= 0 && mixed_source_gamma <= 1)) bad("mixed_source_gamma must lie in [0, 1]");
+    if (!(compressibility_1_pa >= 0)) bad("compressibility_1_pa must be >= 0");
+    if (!(ppe_relative_tolerance > 0 && ppe_relative_tolerance < 1)) bad("ppe_relative_tolerance must lie in (0, 1)");
+    if (ppe_max_iterations < 1) bad("ppe_max_iterations must be >= 1");
+    if (!(surface_number_density_ratio > 0 && surface_number_density_ratio <= 1))
+      bad("surface_number_density_ratio (beta) must lie in (0, 1]");
+    if (!(surface_neighbor_ratio > 0 && surface_neighbor_ratio <= 1)) bad("surface_neighbor_ratio must lie in (0, 1]");
+    if (!(surface_centroid_deviation_l0 > 0)) bad("surface_centroid_deviation_l0 must be > 0");
+    if (isolated_neighbor_count < 0) bad("isolated_neighbor_count must be >= 0");
+    if (!(collision_distance_l0 > 0 && collision_distance_l0 < 1)) bad("collision_distance_l0 must lie in (0, 1)");
+    if (!(collision_coefficient >= 0 && collision_coefficient <= 1)) bad("collision_coefficient must lie in [0, 1]");
+    if (!(gc_min_rcond > 0 && gc_min_rcond < 1)) bad("gc_min_rcond must lie in (0, 1)");
+    if (!(neighbor_skin_safety >= 1)) bad("neighbor_skin_safety must be >= 1");
+  }
+
+  [[nodiscard]] Real max_re_l0() const {
+    return std::max(re_number_density_l0, std::max(re_gradient_l0, re_laplacian_l0));
+  }
+  template <int Dim>
+  [[nodiscard]] Vec<Dim> gravity() const {
+    Vec<Dim> g;
+    for (int d = 0; d < Dim; ++d) g[d] = gravity_m_s2[static_cast<std::size_t>(d)];
+    return g;
+  }
+};
+
+/// Limits of the fluid time step (method.md §1.6, §7).
+struct FluidTimeStepLimits {
+  Real courant_number = 0.2;       ///< dt <= C l0 / max|u|
+  Real acceleration_factor = 0.25; ///< dt <= c sqrt(l0 / max|a|)
+  Real viscous_factor = 0.1;       ///< dt <= f l0^2 / nu
+  Real max_dt_s = 1e-3;            ///< user cap
+};
+
+}  // namespace mpsfsi

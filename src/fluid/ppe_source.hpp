@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Right-hand side of the PPE, written for  <lap p>_i - alpha_c (rho/dt^2) p_i = RHS_i
+// (method.md §1.3). Sign logic: compression (n* > n0, div u* < 0, Dn/Dt > 0) makes RHS negative,
+// which makes p_i a local maximum, i.e. positive pressure.
+#pragma once
+
+#include "core/neighbor_list.hpp"
+#include "core/types.hpp"
+#include "core/weight.hpp"
+#include "fluid/ppe_role.hpp"
+
+#include <span>
+
+namespace mpsfsi {
+
+/// <div u>_i = (d/n0) sum_j (u_j - u_i).r_ij w_ij / r^2 (Koshizuka & Oka 1996), at every PPE unknown.
+/// Wall, dummy and solid velocities enter u_j: that is how moving boundaries drive the fluid.
+template <int Dim>
+void velocity_divergence(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> u, const NeighborList& nl,
+                         const Weight& w, Real n0, std::span<const PpeRole> roles, std::span<Real> out);
+
+/// Exact rate of the number density (Khayyer & Gotoh 2009):
+///   (Dn/Dt)_i = sum_j w'(r_ij) (r_ij . u_ij) / r_ij,  u_ij = u_j - u_i,
+/// (= -re sum_j r_ij.u_ij / r^3 for the Koshizuka kernel), for particles in [0, end).
+template <int Dim>
+void number_density_rate(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> u, const NeighborList& nl,
+                         const Weight& w, Index end, std::span<Real> out);
+
+/// Tanaka & Masunaga (2010) mixed source:
+///   RHS_i = (1 - gamma)(rho/dt) <div u*>_i - gamma (rho/dt^2)(n*_i - n0)/n0.
+void mixed_source(std::span<const PpeRole> roles, std::span<const Real> divergence, std::span<const Real> n_star,
+                  Real n0, Real rho, Real dt, Real gamma, std::span<Real> rhs);
+
+/// Khayyer & Gotoh (2009) higher-order source with the error-compensating terms of Khayyer &
+/// Gotoh (2011), as implemented in OpenMps (method.md §1.3):
+///   RHS_i = -(rho/(n0 dt)) [ (Dn/Dt)*_i + (|n^k_i - n0|/n0) (Dn/Dt)^k_i
+///                                        + (|(Dn/Dt)^k_i| dt/n0) (n^k_i - n0)/dt ]
+/// with * at (r*, u*) and k at the start of the step.
+void hs_ecs_source(std::span<const PpeRole> roles, std::span<const Real> dndt_star, std::span<const Real> n_k,
+                   std::span<const Real> dndt_k, Real n0, Real rho, Real dt, std::span<Real> rhs);
+
+}  // namespace mpsfsi

@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: MIT
+#include "fluid/projection_fluid.hpp"
+
+#include "core/numerical_failure.hpp"
+#include "core/parallel.hpp"
+#include "fluid/boundary_pressure.hpp"
+#include "fluid/free_surface.hpp"
+#include "fluid/particle_collision.hpp"
+#include "fluid/ppe_solver.hpp"
+#include "fluid/ppe_source.hpp"
+#include "fluid/predictor.hpp"
+#include "fluid/pressure_gradient.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace mpsfsi {
+
+namespace {
+
+/// Accumulates steady_clock time into one of the phase counters.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(Real& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() { sink_ += std::chrono::duration<Real>(std::chrono::steady_clock::now() - start_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  Real& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+template <class T>
+void resize_scratch(std::vector<T>& v, std::size_t n) {
+  if (v.size() != n) v.resize(n);
+}
+
+}  // namespace
+
+template <int Dim>
+ProjectionFluid<Dim>::ProjectionFluid(ParticleSystem<Dim>& particles, FluidParams params, Real l0)
+    : ps_(particles), params_(std::move(params)), l0_(l0) {
+  params_.validate();
+  if (!(l0 > 0) || !std::isfinite(l0)) throw std::invalid_argument("ProjectionFluid: particle spacing l0 must be > 0");
+  kernels_ = FluidKernels::from(params_, l0_);
+  auto& f = ps_.fields();
+  const std::string name = "ppe_role";
+  role_field_ = f.find(name) >= 0
+                    ? f.template handle<std::uint8_t>(name)
+                    : f.template add<std::uint8_t>(
+                          FieldInfo{name, "1", true, false,
+                                    "fluid PPE role: 0 inner, 1 free surface (p = 0), 2 isolated, 3 wall/solid row, "
+                                    "4 excluded (dummy, hydrostatic)"},
+                          std::uint8_t{4});
+}
+
+template <int Dim>
+Real ProjectionFluid<Dim>::particle_mass() const {
+  return params_.density_kg_m3 * std::pow(l0_, Dim);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::initialize(NeighborSearch<Dim>& search, bool hydrostatic_pressure) {
+  if (!ps_.ranges_valid()) throw std::logic_error("ProjectionFluid::initialize: particle kinds are not sorted (call sort_by_kind)");
+  const auto x = ps_[ps_.position];
+  search.build(std::span<const VecD>(x.data(), x.size()), kernels_.max_re(), nl_);
+  reference_ = measure_fluid_reference<Dim>(std::span<const VecD>(x.data(), x.size()), ps_.range(Kind::Fluid), nl_,
+                                           kernels_, l0_);
+  if (hydrostatic_pressure) {
+    const VecD g = params_.gravity<Dim>();
+    const Real gn = g.norm();
+    auto p = ps_[ps_.pressure];
+    if (gn > 0) {
+      const VecD up = -g / gn;
+      const Range fl = ps_.range(Kind::Fluid);
+      const Real h_top = reduce_max(fl.begin, fl.end, [&](Index i) { return up.dot(x[i]); });
+      for_each_index(0, ps_.size(), [&](Index i) {
+        p[i] = std::max(Real{0}, params_.density_kg_m3 * gn * (h_top - up.dot(x[i])));
+      });
+    } else {
+      std::fill(p.begin(), p.end(), Real{0});
+    }
+  }
+  last_max_acceleration_ = params_.gravity<Dim>().norm();
+  initialized_ = true;
+}
+
+template <int Dim>
+Real ProjectionFluid<Dim>::stable_dt(const FluidTimeStepLimits& limits) const {
+  Real dt = limits.max_dt_s;
+  const auto u = ps_[ps_.velocity];
+  const Range fl = ps_.range(Kind::Fluid);
+  const Real umax = reduce_max(fl.begin, fl.end, [&](Index i) { return u[i].norm(); }, 0.0);
+  if (umax > 0) dt = std::min(dt, limits.courant_number * l0_ / umax);
+  const Real amax = std::max(last_max_acceleration_, params_.gravity<Dim>().norm());
+  if (amax > 0) dt = std::min(dt, limits.acceleration_factor * std::sqrt(l0_ / amax));
+  if (params_.kinematic_viscosity_m2_s > 0)
+    dt = std::min(dt, limits.viscous_factor * l0_ * l0_ / params_.kinematic_viscosity_m2_s);
+  return dt;
+}
+
+// ---- one step ----------------------------------------------------------------------------------------
+
+template <int Dim>
+FluidStepStats ProjectionFluid<Dim>::step(Real dt, NeighborSearch<Dim>& search) {
+  if (!initialized_) throw std::logic_error("ProjectionFluid::step called before initialize()");
+  if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("ProjectionFluid::step: dt must be > 0");
+  FluidStepStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  begin_step();                                    // r^n, u^n saved; kind ranges
+  search_neighbors(dt, search, stats);             // CSR list at r^n, radius max re + skin
+  if (params_.source == PpeSource::HsEcs)
+    start_of_step_density_rate();                  // n^k, (Dn/Dt)^k for the ECS terms
+  predict(dt);                                     // u* = u^n + dt (nu lap u + g), r* = r^n + dt u*
+  collide(dt, stats);                              // Lee et al. (2011) pairwise collision on u*, r*
+  ensure_neighbors_cover_prediction(search, stats);  // rebuild at r* if a particle outran the skin
+  detect_free_surface(stats);                      // n*, N, NPCD at r* -> PPE roles
+  assemble_pressure_equation(dt, stats);           // source term and SPD matrix
+  solve_pressure_equation(stats);                  // PCG, warm start from p^n
+  finish_pressure(stats);                          // clamp p < 0, dummy pressure
+  correct(dt);                                     // pressure gradient -> u^{n+1}, r^{n+1}
+  finish_stats(dt, stats);                         // diagnostics, ppe_role field
+
+  time_s_ += dt;
+  ++steps_;
+  auto& tm = stats.timings;
+  tm.total_s = std::chrono::duration<Real>(std::chrono::steady_clock::now() - t0).count();
+  tm.other_s = std::max(Real{0}, tm.total_s - tm.neighbor_search_s - tm.ppe_assembly_s - tm.ppe_solve_s);
+  return stats;
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::begin_step() {
+  if (!ps_.ranges_valid()) throw std::logic_error("ProjectionFluid::step: particle kinds are not contiguous");
+  const Index n = ps_.size();
+  fluid_ = ps_.range(Kind::Fluid);
+  end_non_dummy_ = ps_.range(Kind::Dummy).begin;
+  for (auto* v : {&x_n_, &u_n_, &du_, &accel_}) resize_scratch(*v, n);
+  for (auto* v : {&n_k_, &dndt_k_, &dndt_star_, &divergence_, &source_, &p_hat_, &centroid_deviation_})
+    resize_scratch(*v, n);
+  resize_scratch(neighbor_count_, n);
+  resize_scratch(fluid_nearby_, n);
+  resize_scratch(roles_, n);
+  const auto x = ps_[ps_.position];
+  const auto u = ps_[ps_.velocity];
+  for_each_index(0, n, [&](Index i) {
+    x_n_[i] = x[i];
+    u_n_[i] = u[i];
+  });
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::search_neighbors(Real dt, NeighborSearch<Dim>& search, FluidStepStats& stats) {
+  PhaseTimer timer(stats.timings.neighbor_search_s);
+  // Skin: twice the largest predicted displacement, with a safety factor; exact check after the
+  // predictor and collision (ensure_neighbors_cover_prediction).
+  const Real umax = reduce_max(fluid_.begin, fluid_.end, [&](Index i) { return u_n_[i].norm(); }, 0.0);
+  const Real gn = params_.gravity<Dim>().norm();
+  list_skin_ = params_.neighbor_skin_safety * 2 * dt * (umax + dt * gn) + 1e-6 * l0_;
+  search.build(std::span<const VecD>(x_n_.data(), x_n_.size()), kernels_.max_re() + list_skin_, nl_);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::start_of_step_density_rate() {
+  // n^k and (Dn/Dt)^k at r^n, u^n (OpenMps evaluates the ECS inputs before the predictor).
+  const std::span<const VecD> x(x_n_.data(), x_n_.size());
+  number_density<Dim>(x, nl_, kernels_.number_density, Range{0, end_non_dummy_}, n_k_);
+  number_density_rate<Dim>(x, std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, kernels_.number_density,
+                           end_non_dummy_, dndt_k_);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::predict(Real dt) {
+  auto x = ps_[ps_.position];
+  auto u = ps_[ps_.velocity];
+  const ViscousLaplacian<Dim> lap{kernels_.laplacian, reference_.laplacian.n0, reference_.laplacian.lambda0,
+                                  params_.laplacian};
+  predict_velocity<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()),
+                        std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, lap, params_.kinematic_viscosity_m2_s,
+                        params_.gravity<Dim>(), dt, fluid_, u);
+  advance_positions<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()), std::span<const VecD>(u.data(), u.size()), dt,
+                         fluid_, x);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::collide(Real dt, FluidStepStats& stats) {
+  if (!params_.collision) return;
+  const CollisionParams cp{params_.collision_distance_l0 * l0_, params_.collision_coefficient,
+                           params_.collision_with_boundaries};
+  stats.collision_count = apply_particle_collision<Dim>(ps_[ps_.position], ps_[ps_.velocity], nl_, fluid_, cp, dt, du_);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::ensure_neighbors_cover_prediction(NeighborSearch<Dim>& search, FluidStepStats& stats) {
+  const auto x = ps_[ps_.position];
+  predicted_displacement_ =
+      reduce_max(fluid_.begin, fluid_.end, [&](Index i) { return (x[i] - x_n_[i]).norm(); }, 0.0);
+  // A pair within re at r* was within re + 2 d_max at r^n: covered while 2 d_max < skin.
+  if (2 * predicted_displacement_ < list_skin_) return;
+  PhaseTimer timer(stats.timings.neighbor_search_s);
+  search.build(std::span<const VecD>(x.data(), x.size()), kernels_.max_re() * (1 + 1e-9), nl_);
+  stats.neighbor_list_rebuilt = true;
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::detect_free_surface(FluidStepStats& stats) {
+  const auto x = ps_[ps_.position];
+  auto n = ps_[ps_.number_density];
+  const NeighborhoodStats nb{n, neighbor_count_, centroid_deviation_, fluid_nearby_};
+  neighborhood_statistics<Dim>(std::span<const VecD>(x.data(), x.size()), nl_, kernels_.number_density,
+                               kernels_.laplacian.re, fluid_, end_non_dummy_, nb);
+  const SurfaceThresholds t{reference_.number_density.n0,
+                            reference_.number_density.neighbor_count,
+                            params_.surface_number_density_ratio,
+                            params_.surface_confirmation,
+                            params_.surface_neighbor_ratio,
+                            params_.surface_centroid_deviation_l0 * l0_,
+                            params_.isolated_neighbor_count};
+  classify_ppe_roles(fluid_, end_non_dummy_, ps_.size(), nb, t, roles_);
+  const Index total = ps_.size();
+  stats.surface_count =
+      reduce_sum<Index>(0, total, Index{0}, [&](Index i) { return roles_[i] == PpeRole::Surface ? Index{1} : Index{0}; });
+  stats.isolated_count = reduce_sum<Index>(fluid_.begin, fluid_.end, Index{0},
+                                           [&](Index i) { return roles_[i] == PpeRole::Isolated ? Index{1} : Index{0}; });
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::assemble_pressure_equation(Real dt, FluidStepStats& stats) {
+  PhaseTimer timer(stats.timings.ppe_assembly_s);
+  const auto xs = ps_[ps_.position];
+  const auto us = ps_[ps_.velocity];
+  const std::span<const VecD> x(xs.data(), xs.size());
+  const std::span<const VecD> u(us.data(), us.size());
+  const auto n = ps_[ps_.number_density];
+  const Real rho = params_.density_kg_m3;
+  const std::span<const PpeRole> roles(roles_.data(), roles_.size());
+  if (params_.source == PpeSource::Mixed) {
+    velocity_divergence<Dim>(x, u, nl_, kernels_.gradient, reference_.gradient.n0, roles, divergence_);
+    mixed_source(roles, divergence_, std::span<const Real>(n.data(), n.size()), reference_.number_density.n0, rho, dt,
+                 params_.mixed_source_gamma, source_);
+  } else {
+    number_density_rate<Dim>(x, u, nl_, kernels_.number_density, end_non_dummy_, dndt_star_);
+    hs_ecs_source(roles, dndt_star_, n_k_, dndt_k_, reference_.number_density.n0, rho, dt, source_);
+  }
+  const PpeMatrixTerms<Dim> terms{kernels_.laplacian,
+                                  reference_.laplacian.n0,
+                                  reference_.laplacian.lambda0,
+                                  params_.laplacian,
+                                  params_.compressibility_1_pa * rho / (dt * dt),
+                                  rho,
+                                  params_.gravity<Dim>()};
+  assemble_ppe<Dim>(x, nl_, roles, source_, {}, terms, ppe_);
+  stats.ppe_unknowns = static_cast<Index>(ppe_.particle_of_row.size());
+  stats.boundary_rows = static_cast<Index>(std::count_if(ppe_.particle_of_row.begin(), ppe_.particle_of_row.end(),
+                                                         [&](Index i) { return roles_[i] == PpeRole::Boundary; }));
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::solve_pressure_equation(FluidStepStats& stats) {
+  PhaseTimer timer(stats.timings.ppe_solve_s);
+  const auto p = ps_[ps_.pressure];
+  const Index rows = static_cast<Index>(ppe_.particle_of_row.size());
+  p_unknowns_.resize(rows);
+  for_each_index(0, rows, [&](Index k) { p_unknowns_[k] = p[ppe_.particle_of_row[k]]; });  // warm start p^n
+  const PpeSolveStats s = solve_ppe(ppe_.matrix, ppe_.rhs, params_.preconditioner, params_.ppe_relative_tolerance,
+                                    params_.ppe_max_iterations, p_unknowns_);
+  stats.ppe_iterations = s.iterations;
+  stats.ppe_relative_residual = s.relative_residual;
+  stats.ppe_converged = s.converged;
+  if (!p_unknowns_.allFinite()) fail("the PPE solution is not finite", "finite pressure");
+  if (!s.converged && params_.fail_on_ppe_nonconvergence) {
+    std::ostringstream what, limit;
+    what << "the pressure Poisson equation did not converge: relative residual " << s.relative_residual << " after "
+         << s.iterations << " iterations (" << rows << " unknowns)";
+    limit << "relative residual <= " << params_.ppe_relative_tolerance << " within " << params_.ppe_max_iterations
+          << " iterations";
+    fail(what.str(), limit.str());
+  }
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::finish_pressure(FluidStepStats& stats) {
+  auto p = ps_[ps_.pressure];
+  const Index n = ps_.size();
+  for_each_index(0, n, [&](Index i) {
+    if (roles_[i] == PpeRole::Surface || roles_[i] == PpeRole::Isolated) p[i] = 0;  // Dirichlet / no row
+  });
+  const Index rows = static_cast<Index>(ppe_.particle_of_row.size());
+  for_each_index(0, rows, [&](Index k) { p[ppe_.particle_of_row[k]] = p_unknowns_[k]; });
+  const std::span<const PpeRole> roles(roles_.data(), roles_.size());
+  if (params_.clamp_negative_pressure) stats.clamped_count = clamp_negative_pressure(roles, p);
+  const auto x = ps_[ps_.position];
+  extrapolate_excluded_pressure<Dim>(std::span<const VecD>(x.data(), x.size()), nl_, roles, kernels_.gradient,
+                                     params_.density_kg_m3, params_.gravity<Dim>(), params_.clamp_negative_pressure, p);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::correct(Real dt) {
+  auto x = ps_[ps_.position];
+  auto u = ps_[ps_.velocity];
+  const auto p = ps_[ps_.pressure];
+  const PressureGradientTerms terms{kernels_.gradient, reference_.gradient.n0, params_.gradient, params_.density_kg_m3,
+                                    params_.gc_min_rcond};
+  pressure_gradient_acceleration<Dim>(std::span<const VecD>(x.data(), x.size()), nl_,
+                                      std::span<const Real>(p.data(), p.size()), fluid_, terms, p_hat_, accel_);
+  apply_pressure_correction<Dim>(accel_, dt, fluid_, u, x);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::finish_stats(Real dt, FluidStepStats& stats) {
+  const auto u = ps_[ps_.velocity];
+  const auto n = ps_[ps_.number_density];
+  const Real n0 = reference_.number_density.n0;
+  const Index fb = fluid_.begin, fe = fluid_.end;
+  stats.max_speed_m_s = reduce_max(fb, fe, [&](Index i) { return u[i].norm(); }, 0.0);
+  if (!std::isfinite(stats.max_speed_m_s)) {
+    Index bad = fb;
+    while (bad < fe && u[bad].allFinite()) ++bad;
+    fail("a fluid velocity is not finite after the pressure correction", "finite velocity", bad);
+  }
+  stats.max_acceleration_m_s2 = reduce_max(fb, fe, [&](Index i) { return (u[i] - u_n_[i]).norm() / dt; }, 0.0);
+  last_max_acceleration_ = stats.max_acceleration_m_s2;
+  const Real inf = std::numeric_limits<Real>::infinity();
+  const Real max_ratio =
+      reduce_max(fb, fe, [&](Index i) { return roles_[i] == PpeRole::Isolated ? -inf : n[i] / n0; });
+  const Real min_ratio =
+      -reduce_max(fb, fe, [&](Index i) { return roles_[i] == PpeRole::Isolated ? -inf : -n[i] / n0; });
+  stats.max_number_density_ratio = std::isfinite(max_ratio) ? max_ratio : 1;
+  stats.min_number_density_ratio = std::isfinite(min_ratio) ? min_ratio : 1;
+  auto role_out = ps_[role_field_];
+  for_each_index(0, ps_.size(), [&](Index i) { role_out[i] = static_cast<std::uint8_t>(roles_[i]); });
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::fail(const std::string& what, const std::string& limit, std::int64_t particle) const {
+  FailureSite site;
+  site.time_s = time_s_;
+  site.step = steps_;
+  if (particle >= 0 && particle < static_cast<std::int64_t>(ps_.size())) {
+    const Index i = static_cast<Index>(particle);
+    site.particle = particle;
+    site.particle_id = ps_[ps_.id][i];
+    site.kind = std::string(kind_name(ps_[ps_.kind][i]));
+    std::ostringstream pos;
+    pos << ps_[ps_.position][i].transpose();
+    site.position = pos.str();
+  }
+  throw NumericalFailure(site, what, limit);
+}
+
+template class ProjectionFluid<2>;
+template class ProjectionFluid<3>;
+
+}  // namespace mpsfsi

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+// Incompressible (projection) MPS fluid: one semi-implicit step of Koshizuka & Oka (1996) with the
+// Tanaka-Masunaga / Khayyer-Gotoh enhancements chosen in FluidParams (method.md §1, §7).
+//
+// Usage (the time loop owns the particles and the neighbour search):
+//   ProjectionFluid<2> fluid(particles, params, l0);   // registers the field "ppe_role"
+//   fluid.initialize(search, /*hydrostatic_pressure=*/true);
+//   while (t < t_end) {
+//     const Real dt = fluid.stable_dt(limits);
+//     const FluidStepStats s = fluid.step(dt, search);  // moves fluid particles, writes p and n
+//     t += dt;
+//   }
+// The particle container may be reordered between steps (kinds stay contiguous): the fluid keeps
+// no per-particle state outside registered fields.
+#pragma once
+
+#include "core/neighbor_list.hpp"
+#include "core/particles.hpp"
+#include "core/types.hpp"
+#include "fluid/fluid_params.hpp"
+#include "fluid/fluid_reference.hpp"
+#include "fluid/ppe_assembly.hpp"
+#include "fluid/ppe_role.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace mpsfsi {
+
+/// Wall-clock seconds (std::chrono::steady_clock) spent in each phase of one step.
+struct FluidStepTimings {
+  Real neighbor_search_s = 0;
+  Real ppe_assembly_s = 0;  ///< source term + matrix
+  Real ppe_solve_s = 0;     ///< preconditioner set-up + CG
+  Real other_s = 0;         ///< predictor, collision, surface detection, corrector, diagnostics
+  Real total_s = 0;
+};
+
+struct FluidStepStats {
+  int ppe_iterations = 0;
+  Real ppe_relative_residual = 0;  ///< |b - A p| / |b| of the accepted pressure
+  bool ppe_converged = true;
+  Index ppe_unknowns = 0;          ///< inner fluid + boundary rows
+  Index boundary_rows = 0;         ///< wall / solid rows among the unknowns
+  Index surface_count = 0;         ///< Dirichlet p = 0 particles (fluid and boundary)
+  Index isolated_count = 0;        ///< fluid particles with too few neighbours
+  Index collision_count = 0;       ///< fluid particles whose velocity the collision model changed
+  Index clamped_count = 0;         ///< negative pressures set to 0
+  Real min_number_density_ratio = 1;  ///< min n*/n0 over non-isolated fluid
+  Real max_number_density_ratio = 1;  ///< max n*/n0 over non-isolated fluid
+  Real max_speed_m_s = 0;             ///< max |u^{n+1}| over fluid
+  Real max_acceleration_m_s2 = 0;     ///< max |u^{n+1} - u^n| / dt over fluid
+  bool neighbor_list_rebuilt = false; ///< the skin was exceeded and the list rebuilt at r*
+  FluidStepTimings timings;
+};
+
+template <int Dim>
+class ProjectionFluid {
+ public:
+  using VecD = Vec<Dim>;
+
+  /// Registers the output field "ppe_role" (uint8, see PpeRole; not checkpointed: recomputed every
+  /// step). Throws std::invalid_argument for bad parameters or l0 <= 0.
+  ProjectionFluid(ParticleSystem<Dim>& particles, FluidParams params, Real l0);
+
+  /// Measures n0, lambda0 and N0 on the current (initial) arrangement and, when asked, sets the
+  /// hydrostatic pressure p = rho |g| (h_top - h) (h: height against gravity, h_top: highest fluid
+  /// particle) on every particle as the first warm start. Call once, before the first step, with
+  /// kinds sorted (ParticleSystem::sort_by_kind).
+  void initialize(NeighborSearch<Dim>& search, bool hydrostatic_pressure = false);
+
+  /// One projection step of length dt [s]. Throws NumericalFailure when the PPE does not converge
+  /// (if params.fail_on_ppe_nonconvergence) or a value becomes non-finite.
+  FluidStepStats step(Real dt, NeighborSearch<Dim>& search);
+
+  /// Largest stable step: min(C l0/max|u|, c sqrt(l0/max|a|), f l0^2/nu, max_dt), where max|a| is
+  /// that of the last step but at least |g|.
+  [[nodiscard]] Real stable_dt(const FluidTimeStepLimits& limits) const;
+
+  [[nodiscard]] const FluidParams& params() const { return params_; }
+  [[nodiscard]] const FluidKernels& kernels() const { return kernels_; }
+  [[nodiscard]] const FluidReference& reference() const { return reference_; }
+  [[nodiscard]] Real particle_spacing() const { return l0_; }
+  /// m = rho l0^d [kg] (per unit depth in 2D).
+  [[nodiscard]] Real particle_mass() const;
+  [[nodiscard]] FieldHandle<std::uint8_t> ppe_role_field() const { return role_field_; }
+  /// Neighbour list of the last step (built at r^n, radius max re + skin, or at r* after a rebuild).
+  [[nodiscard]] const NeighborList& neighbors() const { return nl_; }
+  /// Time [s] and number of steps taken so far (used in failure messages).
+  [[nodiscard]] Real time() const { return time_s_; }
+  [[nodiscard]] std::int64_t steps() const { return steps_; }
+
+ private:
+  // The terms of one step, in order.
+  void begin_step();
+  void search_neighbors(Real dt, NeighborSearch<Dim>& search, FluidStepStats& stats);
+  void start_of_step_density_rate();
+  void predict(Real dt);
+  void collide(Real dt, FluidStepStats& stats);
+  void ensure_neighbors_cover_prediction(NeighborSearch<Dim>& search, FluidStepStats& stats);
+  void detect_free_surface(FluidStepStats& stats);
+  void assemble_pressure_equation(Real dt, FluidStepStats& stats);
+  void solve_pressure_equation(FluidStepStats& stats);
+  void finish_pressure(FluidStepStats& stats);
+  void correct(Real dt);
+  void finish_stats(Real dt, FluidStepStats& stats);
+
+  [[noreturn]] void fail(const std::string& what, const std::string& limit, std::int64_t particle = -1) const;
+
+  ParticleSystem<Dim>& ps_;
+  FluidParams params_;
+  Real l0_;
+  FluidKernels kernels_;
+  FluidReference reference_;
+  FieldHandle<std::uint8_t> role_field_;
+  bool initialized_ = false;
+  Real time_s_ = 0;
+  std::int64_t steps_ = 0;
+  Real last_max_acceleration_ = 0;
+
+  // per-step scratch (recomputed every step, so reordering between steps is harmless)
+  NeighborList nl_;
+  Real list_skin_ = 0;
+  Real predicted_displacement_ = 0;
+  Range fluid_{};
+  Index end_non_dummy_ = 0;
+  std::vector<VecD> x_n_, u_n_, du_, accel_;
+  std::vector<Real> n_k_, dndt_k_, dndt_star_, divergence_, source_, p_hat_, centroid_deviation_;
+  std::vector<std::int32_t> neighbor_count_;
+  std::vector<std::uint8_t> fluid_nearby_;
+  std::vector<PpeRole> roles_;  ///< copied to the "ppe_role" field at the end of the step
+  PpeSystem ppe_;
+  Eigen::VectorXd p_unknowns_;
+};
+
+extern template class ProjectionFluid<2>;
+extern template class ProjectionFluid<3>;
+
+}  // namespace mpsfsi

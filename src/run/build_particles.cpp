@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#include "run/build_particles.hpp"
+
+#include "core/geometry.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace mpsfsi {
+
+namespace {
+
+std::vector<Vec<2>> outline(const ShapeSpec& s) {
+  std::vector<Vec<2>> v;
+  for (const Point& p : s.vertices_m) v.emplace_back(p[0], p[1]);
+  return v;
+}
+
+Kind particle_kind(BodyKind k) {
+  switch (k) {
+    case BodyKind::Fluid: return Kind::Fluid;
+    case BodyKind::Solid: return Kind::Solid;
+    case BodyKind::Wall: return Kind::Wall;
+  }
+  return Kind::Fluid;
+}
+
+template <int Dim>
+BoundaryLayers<Dim> box_layers(const Vec<Dim>& lo, const Vec<Dim>& hi, Real l0, int wall_layers) {
+  // Outer `wall_layers` lattice layers of a solid rigid box are walls, the rest dummies.
+  BoundaryLayers<Dim> out;
+  for (const auto& p : fill_box<Dim>(lo, hi, l0)) {
+    Real depth = std::numeric_limits<Real>::infinity();
+    for (int d = 0; d < Dim; ++d) depth = std::min({depth, p[d] - lo[d], hi[d] - p[d]});
+    (depth < wall_layers * l0 ? out.wall : out.dummy).push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+template <int Dim>
+void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
+  const Real l0 = scene.particle_spacing_m;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const BodySpec& body = scene.bodies[b];
+    const ShapeSpec& s = body.shape;
+    const auto id = static_cast<std::int32_t>(b);
+    const Index before = particles.size();
+    const Vec<Dim> lo = to_vec<Dim>(s.min_m), hi = to_vec<Dim>(s.max_m);
+    if (body.kind == BodyKind::Wall) {
+      BoundaryLayers<Dim> layers;
+      switch (s.type) {
+        case ShapeSpec::Type::Tank:
+          layers = tank_layers<Dim>(lo, hi, l0, s.wall_layers, s.dummy_layers, s.open_top);
+          break;
+        case ShapeSpec::Type::Box: layers = box_layers<Dim>(lo, hi, l0, s.wall_layers); break;
+        case ShapeSpec::Type::Polygon: {
+          const auto v = outline(s);
+          layers = polygon_layers<Dim>(v, l0, s.wall_layers, s.min_m[2], s.max_m[2]);
+          break;
+        }
+      }
+      particles.add_particles(Kind::Wall, layers.wall, id);
+      particles.add_particles(Kind::Dummy, layers.dummy, id);
+    } else {
+      std::vector<Vec<Dim>> pts;
+      switch (s.type) {
+        case ShapeSpec::Type::Box: pts = fill_box<Dim>(lo, hi, l0); break;
+        case ShapeSpec::Type::Polygon: {
+          const auto v = outline(s);
+          pts = fill_polygon<Dim>(v, l0, s.min_m[2], s.max_m[2]);
+          break;
+        }
+        case ShapeSpec::Type::Tank:
+          throw std::invalid_argument("body '" + body.name + "': shape \"tank\" is only for wall bodies");
+      }
+      particles.add_particles(particle_kind(body.kind), pts, id);
+    }
+    if (particles.size() == before)
+      throw std::invalid_argument("body '" + body.name + "' contains no particle at spacing " + std::to_string(l0) +
+                                  " m: its region is smaller than the particle spacing");
+    // Initial velocity of fluid and solid bodies.
+    if (body.kind != BodyKind::Wall) {
+      const Vec<Dim> u = to_vec<Dim>(body.velocity_m_s);
+      auto vel = particles[particles.velocity];
+      for (Index i = before; i < particles.size(); ++i) vel[i] = u;
+    }
+  }
+  // Kinds contiguous, Morton order inside a kind (cell = 2 l0) for cache locality.
+  Vec<Dim> origin = to_vec<Dim>(scene.domain_min_m);
+  const auto x = particles[particles.position];
+  std::vector<std::uint64_t> keys(particles.size());
+  for (Index i = 0; i < particles.size(); ++i) keys[i] = morton_key<Dim>(x[i], origin, 2 * l0);
+  particles.sort_by_kind(keys);
+}
+
+template void build_particles<2>(const Scene&, ParticleSystem<2>&);
+template void build_particles<3>(const Scene&, ParticleSystem<3>&);
+
+}  // namespace mpsfsi

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// Output times k * interval (and the end time), hit exactly by clipping the time step.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpsfsi {
+
+class OutputSchedule {
+ public:
+  /// interval <= 0: the only output time after t = 0 is the end time (every_step: every step).
+  OutputSchedule(Real end_time_s, Real interval_s, bool every_step_when_zero = false)
+      : end_(end_time_s), interval_(interval_s), every_step_(interval_s <= 0 && every_step_when_zero) {
+    next_ = interval_ > 0 ? std::min(interval_, end_) : end_;
+  }
+
+  /// Tolerance below which two times are the same output time.
+  [[nodiscard]] Real eps() const { return 1e-9 * std::max<Real>(end_, 1e-30); }
+
+  [[nodiscard]] bool finished(Real t) const { return t >= end_ - eps(); }
+
+  /// Shorten dt so that the step ends exactly on the next output time (or the end time); a step that
+  /// would leave a sliver shorter than dt/100 before it is stretched to land on it instead.
+  [[nodiscard]] Real clip(Real t, Real dt) const {
+    const Real target = std::min(next_, end_);
+    const Real remaining = target - t;
+    if (remaining <= dt * 1.01) return remaining > 0 ? remaining : dt;
+    return dt;
+  }
+
+  /// t + dt, snapped onto the next output time when it is within eps.
+  [[nodiscard]] Real advance(Real t, Real dt) const {
+    const Real next_t = t + dt;
+    const Real target = std::min(next_, end_);
+    return std::abs(next_t - target) <= eps() ? target : next_t;
+  }
+
+  /// True (once) when t has reached the next output time; moves on to the one after.
+  bool due(Real t) {
+    if (every_step_) return true;
+    if (t < next_ - eps()) return false;
+    if (interval_ > 0) {
+      const Real k = std::floor((t + eps()) / interval_) + 1;
+      next_ = std::min(k * interval_, end_);
+      if (t >= end_ - eps()) next_ = end_ + 1;  // nothing after the end
+    } else {
+      next_ = end_ + 1;
+    }
+    return true;
+  }
+
+ private:
+  Real end_;
+  Real interval_;
+  bool every_step_;
+  Real next_;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#include "run/probes.hpp"
+
+#include "core/parallel.hpp"
+#include "run/build_particles.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+namespace mpsfsi {
+
+template <int Dim>
+ProbeSampler<Dim>::ProbeSampler(const Scene& scene) {
+  for (const ProbeSpec& p : scene.probes) {
+    const Real r = p.radius_m > 0 ? p.radius_m : 1.5 * scene.particle_spacing_m;
+    probes_.push_back(Probe{p, to_vec<Dim>(p.position_m), r});
+  }
+}
+
+template <int Dim>
+std::vector<ProbeTable::Column> ProbeSampler<Dim>::columns() const {
+  std::vector<ProbeTable::Column> cols;
+  static constexpr const char* axis[] = {"_x", "_y", "_z"};
+  for (const Probe& p : probes_) {
+    switch (p.spec.quantity) {
+      case ProbeSpec::Quantity::Pressure: cols.push_back({p.spec.name, "Pa"}); break;
+      case ProbeSpec::Quantity::Velocity:
+        for (int d = 0; d < Dim; ++d) cols.push_back({p.spec.name + axis[d], "m/s"});
+        break;
+      default:
+        throw std::invalid_argument("probe '" + p.spec.name + "': this quantity needs the solid model, not available yet");
+    }
+  }
+  return cols;
+}
+
+template <int Dim>
+std::vector<Real> ProbeSampler<Dim>::sample(const ParticleSystem<Dim>& ps) const {
+  const auto x = ps[ps.position];
+  const auto u = ps[ps.velocity];
+  const auto p = ps[ps.pressure];
+  const Range fluid = ps.range(Kind::Fluid);
+  const Range wall = ps.range(Kind::Wall);
+  std::vector<Real> out;
+  for (const Probe& pr : probes_) {
+    const Real r2 = pr.radius * pr.radius;
+    auto near = [&](Index i) { return (x[i] - pr.position).squaredNorm() < r2; };
+    switch (pr.spec.quantity) {
+      case ProbeSpec::Quantity::Pressure: {
+        // Sum over fluid then wall particles; a probe with nobody in range reads 0 (dry sensor).
+        Real sum = 0, count = 0;
+        for (Range r : {fluid, wall}) {
+          sum += reduce_sum<Real>(r.begin, r.end, 0.0, [&](Index i) { return near(i) ? p[i] : 0.0; });
+          count += reduce_sum<Real>(r.begin, r.end, 0.0, [&](Index i) { return near(i) ? 1.0 : 0.0; });
+        }
+        out.push_back(count > 0 ? sum / count : 0.0);
+        break;
+      }
+      case ProbeSpec::Quantity::Velocity: {
+        const Vec<Dim> sum = reduce_sum<Vec<Dim>>(fluid.begin, fluid.end, Vec<Dim>::Zero(),
+                                                  [&](Index i) -> Vec<Dim> { return near(i) ? u[i] : Vec<Dim>::Zero(); });
+        const Real count = reduce_sum<Real>(fluid.begin, fluid.end, 0.0, [&](Index i) { return near(i) ? 1.0 : 0.0; });
+        for (int d = 0; d < Dim; ++d) out.push_back(count > 0 ? sum[d] / count : 0.0);
+        break;
+      }
+      default: break;
+    }
+  }
+  return out;
+}
+
+template class ProbeSampler<2>;
+template class ProbeSampler<3>;
+
+}  // namespace mpsfsi

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// Statistics gathered over a run for summary.json and the progress line: particle counts, time
+// steps, solver figures and conservation figures (momentum, kinetic energy, fluid volume).
+#pragma once
+
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "io/json_writer.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mpsfsi {
+
+/// Running min / mean / max of a per-step quantity.
+struct RunningStat {
+  Real min = std::numeric_limits<Real>::infinity();
+  Real max = -std::numeric_limits<Real>::infinity();
+  Real sum = 0;
+  std::int64_t count = 0;
+  void add(Real v) {
+    min = std::min(min, v);
+    max = std::max(max, v);
+    sum += v;
+    ++count;
+  }
+  [[nodiscard]] JsonValue json() const {
+    JsonValue o = JsonValue::object();
+    o.set("min", count ? min : 0.0);
+    o.set("mean", count ? sum / static_cast<Real>(count) : 0.0);
+    o.set("max", count ? max : 0.0);
+    o.set("samples", count);
+    return o;
+  }
+};
+
+template <int Dim>
+class RunStatistics {
+ public:
+  /// mass_by_body[b]: mass of one particle of scene body b [kg] (rho l0^d; 0 for walls).
+  void start(const ParticleSystem<Dim>& ps, std::vector<Real> mass_by_body) {
+    mass_by_body_ = std::move(mass_by_body);
+    initial_momentum_ = momentum(ps);
+    initial_kinetic_ = kinetic_energy(ps);
+  }
+  void record_step(Real dt) { dt_.add(dt); }
+  /// A named per-step figure (PPE iterations, residual, ...), summarised as min/mean/max.
+  void record(const std::string& name, Real value) { figures_[name].add(value); }
+  /// Accumulated wall time of one part of the step [s].
+  void add_time(const std::string& part, double seconds) { profile_[part] += seconds; }
+  void set_solver_line(std::string s) { solver_line_ = std::move(s); }
+  [[nodiscard]] const std::string& solver_line() const { return solver_line_; }
+
+  [[nodiscard]] JsonValue summary(const ParticleSystem<Dim>& ps) const {
+    JsonValue s = JsonValue::object();
+    JsonValue counts = JsonValue::object();
+    for (Kind k : {Kind::Fluid, Kind::Solid, Kind::Wall, Kind::Dummy}) counts.set(std::string(kind_name(k)), ps.count(k));
+    counts.set("total", ps.size());
+    s.set("particles", counts);
+    s.set("time_step_s", dt_.json());
+    JsonValue solver = JsonValue::object();
+    for (const auto& [name, stat] : figures_) solver.set(name, stat.json());
+    s.set("solver", solver);
+    JsonValue cons = JsonValue::object();
+    const Vec<Dim> m = momentum(ps);
+    JsonValue mom0 = JsonValue::array(), mom1 = JsonValue::array();
+    for (int d = 0; d < Dim; ++d) {
+      mom0.push_back(initial_momentum_[d]);
+      mom1.push_back(m[d]);
+    }
+    cons.set("linear_momentum_initial_kg_m_s", mom0);
+    cons.set("linear_momentum_final_kg_m_s", mom1);
+    cons.set("kinetic_energy_initial_J", initial_kinetic_);
+    cons.set("kinetic_energy_final_J", kinetic_energy(ps));
+    if (Dim == 2) cons.set("note", "2D: momentum per metre of span [kg/s], energy per metre [J/m]");
+    s.set("conservation", cons);
+    JsonValue prof = JsonValue::object();
+    for (const auto& [part, secs] : profile_) prof.set(part, secs);
+    s.set("profile_s", prof);
+    return s;
+  }
+
+ private:
+  // Linear momentum sum m_i u_i and kinetic energy sum m_i |u_i|^2 / 2 of the moving particles
+  // (fluid + solid, the first two kind ranges).
+  [[nodiscard]] Real mass(const ParticleSystem<Dim>& ps, Index i) const {
+    const auto b = static_cast<std::size_t>(ps[ps.body][i]);
+    return b < mass_by_body_.size() ? mass_by_body_[b] : 0.0;
+  }
+  [[nodiscard]] Vec<Dim> momentum(const ParticleSystem<Dim>& ps) const {
+    const auto u = ps[ps.velocity];
+    const Index end = ps.range(Kind::Solid).end;
+    return reduce_sum<Vec<Dim>>(0, end, Vec<Dim>::Zero(), [&](Index i) -> Vec<Dim> { return mass(ps, i) * u[i]; });
+  }
+  [[nodiscard]] Real kinetic_energy(const ParticleSystem<Dim>& ps) const {
+    const auto u = ps[ps.velocity];
+    const Index end = ps.range(Kind::Solid).end;
+    return reduce_sum<Real>(0, end, 0.0, [&](Index i) { return 0.5 * mass(ps, i) * u[i].squaredNorm(); });
+  }
+
+  RunningStat dt_;
+  std::map<std::string, RunningStat> figures_;
+  std::map<std::string, double> profile_;
+  std::string solver_line_;
+  std::vector<Real> mass_by_body_;
+  Vec<Dim> initial_momentum_ = Vec<Dim>::Zero();
+  Real initial_kinetic_ = 0;
+};
+
+}  // namespace mpsfsi

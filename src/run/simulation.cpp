@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: MIT
+#include "run/simulation.hpp"
+
+#include "core/numerical_failure.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "io/checkpoint.hpp"
+#include "io/json_writer.hpp"
+#include "io/probe_writer.hpp"
+#include "io/vtk_writer.hpp"
+#include "run/build_particles.hpp"
+#include "run/output_schedule.hpp"
+#include "run/probes.hpp"
+#include "run/progress.hpp"
+#include "run/run_statistics.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace mpsfsi {
+
+namespace {
+
+template <int Dim>
+std::string format_position(const Vec<Dim>& x) {
+  std::ostringstream s;
+  s << "(";
+  for (int d = 0; d < Dim; ++d) s << (d ? ", " : "") << x[d];
+  s << ") m";
+  return s.str();
+}
+
+template <int Dim>
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const RunOptions& options)
+      : scene_(scene), options_(options), schedule_(scene.end_time_s, scene.output.interval_s),
+        probe_schedule_(scene.end_time_s, scene.output.probe_interval_s, true),
+        checkpoint_schedule_(scene.end_time_s, scene.output.checkpoint_interval_s) {
+    build_particles<Dim>(scene_, particles_);
+    probes_ = ProbeSampler<Dim>(scene_);
+  }
+
+  void run() {
+    std::filesystem::create_directories(options_.out_dir);
+    vtk_ = std::make_unique<VtkSeriesWriter<Dim>>(options_.out_dir);
+    checkpoints_ = std::make_unique<CheckpointRotation>(options_.out_dir, scene_.output.checkpoints_kept);
+    probe_table_ = ProbeTable(probes_.columns());
+    ProgressLine progress(scene_.end_time_s, options_.progress);
+    stats_.start(particles_, particle_masses());
+
+    sample_probes();
+    write_output();
+    try {
+      while (!schedule_.finished(time_s_)) {
+        const Real dt = choose_dt();
+        advance(dt);
+        check_health();
+        if (probe_schedule_.due(time_s_)) sample_probes();
+        if (schedule_.due(time_s_)) write_output();
+        if (checkpoint_schedule_.due(time_s_)) write_checkpoint(dt);
+        progress.update(time_s_, step_, stats_.solver_line());
+      }
+    } catch (const NumericalFailure&) {
+      progress.finish();
+      write_output();  // the failing state, for inspection in ParaView
+      write_summary("numerical_failure", progress.wall_seconds());
+      throw;
+    }
+    progress.update(time_s_, step_, stats_.solver_line(), true);
+    progress.finish();
+    write_summary("completed", progress.wall_seconds());
+  }
+
+ private:
+  /// Largest stable step of the models the scene uses, capped by the user maximum and clipped so
+  /// that output times are hit exactly.
+  Real choose_dt() const {
+    Real dt = scene_.time_step.max_dt_s;
+    return schedule_.clip(time_s_, dt);
+  }
+
+  /// One step of the single time loop.
+  void advance(Real dt) {
+    // Scenes without a fluid or solid model only advance time: no physics is run that the scene
+    // does not declare.
+    time_s_ = schedule_.advance(time_s_, dt);
+    ++step_;
+    stats_.record_step(dt);
+  }
+
+  /// Every step: positions, velocities and pressures finite; no particle leaves the domain.
+  void check_health() const {
+    const auto x = particles_[particles_.position];
+    const auto u = particles_[particles_.velocity];
+    const auto p = particles_[particles_.pressure];
+    const Vec<Dim> lo = to_vec<Dim>(scene_.domain_min_m), hi = to_vec<Dim>(scene_.domain_max_m);
+    const Index n = particles_.size();
+    // Find the first bad particle deterministically (smallest index).
+    const Real bad = -reduce_max(0, n, [&](Index i) -> Real {
+      const bool finite = x[i].allFinite() && u[i].allFinite() && std::isfinite(p[i]);
+      const bool inside = (x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all();
+      return finite && inside ? -static_cast<Real>(n) : -static_cast<Real>(i);
+    });
+    if (bad >= static_cast<Real>(n)) return;
+    const auto i = static_cast<Index>(bad);
+    FailureSite site{time_s_, step_, static_cast<std::int64_t>(i), particles_[particles_.id][i],
+                     std::string(kind_name(particles_[particles_.kind][i])), format_position<Dim>(x[i])};
+    if (!x[i].allFinite() || !u[i].allFinite() || !std::isfinite(p[i]))
+      throw NumericalFailure(site, "non-finite position, velocity or pressure", "all values finite");
+    std::ostringstream lim;
+    lim << "domain " << format_position<Dim>(lo) << " to " << format_position<Dim>(hi);
+    throw NumericalFailure(site, "particle left the domain", lim.str());
+  }
+
+  void sample_probes() {
+    const auto values = probes_.sample(particles_);
+    probe_table_.add_row(time_s_, values);
+  }
+
+  void write_output() {
+    if (scene_.output.vtk) vtk_->write(particles_, time_s_, step_);
+    probe_table_.write_atomically(options_.out_dir / "probes.csv");
+    write_summary("running", 0);
+  }
+
+  void write_checkpoint(Real dt) {
+    CheckpointState state;
+    state.time_s = time_s_;
+    state.step = step_;
+    state.dt_s = dt;
+    state.resolved_scene = scene_.resolved_toml;
+    checkpoints_->write(particles_, state);
+  }
+
+  void write_summary(const std::string& status, double wall_s) {
+    JsonValue s = stats_.summary(particles_);
+    s.set("status", status);
+    s.set("scene", scene_.name);
+    s.set("scene_file", scene_.file);
+    s.set("dimension", Dim);
+    s.set("steps", step_);
+    s.set("physical_time_s", time_s_);
+    s.set("end_time_s", scene_.end_time_s);
+    if (wall_s > 0) s.set("wall_time_s", wall_s);
+    s.set("threads", thread_count());
+    write_json_atomically(options_.out_dir / "summary.json", s);
+  }
+
+  /// Mass of one particle of each body: rho l0^d (fluid density, or the solid's material density).
+  std::vector<Real> particle_masses() const {
+    const Real volume = std::pow(scene_.particle_spacing_m, Dim);
+    std::vector<Real> m;
+    for (const BodySpec& b : scene_.bodies) {
+      Real rho = 0;
+      if (b.kind == BodyKind::Fluid && scene_.fluid) rho = scene_.fluid->density_kg_m3;
+      if (b.kind == BodyKind::Solid)
+        for (const MaterialSpec& mat : scene_.materials)
+          if (mat.name == b.material) rho = mat.density_kg_m3;
+      m.push_back(rho * volume);
+    }
+    return m;
+  }
+
+  const Scene& scene_;
+  RunOptions options_;
+  ParticleSystem<Dim> particles_;
+  OutputSchedule schedule_;
+  OutputSchedule probe_schedule_;
+  OutputSchedule checkpoint_schedule_;
+  ProbeSampler<Dim> probes_;
+  ProbeTable probe_table_;
+  std::unique_ptr<VtkSeriesWriter<Dim>> vtk_;
+  std::unique_ptr<CheckpointRotation> checkpoints_;
+  RunStatistics<Dim> stats_;
+  Real time_s_ = 0;
+  std::int64_t step_ = 0;
+};
+
+}  // namespace
+
+void run_scene(const Scene& scene, const RunOptions& options) {
+  if (options.threads > 0) set_thread_count(options.threads);
+  if (scene.dimension == 2) {
+    Simulation<2> sim(scene, options);
+    sim.run();
+  } else {
+    Simulation<3> sim(scene, options);
+    sim.run();
+  }
+}
+
+}  // namespace mpsfsi

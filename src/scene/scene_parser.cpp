@@ -1,0 +1,845 @@
+// SPDX-License-Identifier: MIT
+// TOML scene file -> validated Scene. The only file that includes toml++.
+//
+// Order of work: TOML syntax -> `--set` overrides -> top-level tables -> each table against its
+// schema (unknown keys, types, ranges, required keys, defaults) -> whole-scene checks (geometry
+// inside the domain, overlaps, materials, names) -> resolved TOML.
+#include "scene/scene_parser.hpp"
+
+#include "scene/scene_schema.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+namespace mpsfsi {
+
+int edit_distance(std::string_view a, std::string_view b) {
+  // Optimal string alignment distance (Damerau-Levenshtein without repeated edits of a substring).
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+const MaterialSpec* find_material(const Scene& scene, const std::string& name) {
+  for (const auto& m : scene.materials)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+namespace {
+
+constexpr std::array<std::string_view, 9> kTables = {"simulation", "domain", "time_step", "mps",   "fluid",
+                                                     "material",   "body",   "probe",     "output"};
+
+// Axis-aligned box in `dimension` components (the rest unused).
+struct Box {
+  Point lo{};
+  Point hi{};
+};
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
+  return s;
+}
+
+std::string point_text(const Point& p, int dim) {
+  return format_toml_value(KeyValue{std::vector<Real>(p.begin(), p.begin() + dim)});
+}
+
+std::string box_text(const Box& b, int dim) { return "[" + point_text(b.lo, dim) + ", " + point_text(b.hi, dim) + "]"; }
+
+bool is_bare_key(const std::string& s) {
+  if (s.empty()) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+/// Short text of a TOML value for messages: -5, 0.5, "abc", [1, 2], a table.
+std::string show(const toml::node& n) {
+  if (const auto* v = n.as_integer()) return std::to_string(v->get());
+  if (const auto* v = n.as_floating_point()) return format_toml_value(KeyValue{v->get()});
+  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* v = n.as_string()) {
+    std::string s = v->get();
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return format_toml_value(KeyValue{s});
+  }
+  if (const auto* a = n.as_array()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      s += (i ? ", " : "") + show(*a->get(i));
+      if (s.size() > 80) return s + ", ...]";
+    }
+    return s + "]";
+  }
+  if (n.is_table()) return "a table";
+  std::ostringstream os;  // date / time
+  n.visit([&](const auto& x) { os << x; });
+  return os.str();
+}
+
+std::optional<Real> number_of(const toml::node& n) {
+  if (const auto* v = n.as_floating_point()) return v->get();
+  if (const auto* v = n.as_integer()) return static_cast<Real>(v->get());
+  return std::nullopt;
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string file) : file_(std::move(file)) {}
+
+  void apply_overrides(toml::table& root, const std::vector<std::string>& overrides);
+  Scene build(const toml::table& root);
+
+  [[noreturn]] void fail_at(const SceneLocation& where, const std::string& path, const std::string& message,
+                            const std::string& expected = {}) const {
+    throw SceneError(where, path, message, expected);
+  }
+
+ private:
+  std::string file_;
+  SceneSchema schema_ = make_scene_schema();
+  std::map<std::string, std::string> overrides_;  // key path set or created by an override -> override text
+  int dim_ = 2;
+  Real l0_ = 0;
+  std::vector<const toml::table*> body_tables_;
+  std::vector<const toml::table*> probe_tables_;
+
+  // ---- locations ----
+  [[nodiscard]] SceneLocation locate(const toml::source_region& src, const std::string& path,
+                                     const std::string& table_path = {}) const {
+    if (auto it = overrides_.find(path); it != overrides_.end()) return {file_, 0, 0, it->second};
+    if (!table_path.empty())
+      if (auto it = overrides_.find(table_path); it != overrides_.end()) return {file_, 0, 0, it->second};
+    return {file_, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column), {}};
+  }
+  [[nodiscard]] SceneLocation no_line() const { return {file_, 0, 0, {}}; }
+
+  [[noreturn]] void fail(const toml::node& n, const std::string& path, const std::string& message,
+                         const std::string& expected = {}) const {
+    fail_at(locate(n.source(), path), path, message, expected);
+  }
+  [[noreturn]] void fail_value(const toml::node& n, const std::string& path, const std::string& expected) const {
+    fail(n, path, path + " = " + show(n) + ": expected " + expected, expected);
+  }
+
+  // ---- schema-driven table reading ----
+  static const toml::node* find_node(const toml::table& t, const std::string& dotted) {
+    const toml::table* cur = &t;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = dotted.find('.', start);
+      const toml::node* n = cur->get(dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos || !n) return n;
+      cur = n->as_table();
+      if (!cur) return nullptr;
+      start = dot + 1;
+    }
+  }
+
+  template <class S>
+  std::string condition_value(const KeyCondition& c, const TableSchema<S>& schema, const S& s) const {
+    const KeySpec<S>* k = schema.find(c.key);
+    if (!k) return {};
+    const KeyValue v = k->get(s, dim_);
+    if (const auto* str = std::get_if<std::string>(&v)) return *str;
+    return format_toml_value(v);
+  }
+  template <class S>
+  bool applies(const KeySpec<S>& k, const TableSchema<S>& schema, const S& s) const {
+    if (k.only_dimension != 0 && k.only_dimension != dim_) return false;
+    if (!k.when) return true;
+    const std::string v = condition_value(*k.when, schema, s);
+    return std::find(k.when->values.begin(), k.when->values.end(), v) != k.when->values.end();
+  }
+
+  template <class S>
+  std::string expected_of(const KeySpec<S>& k) const {
+    std::string e = describe_expected(k, dim_);
+    if ((k.type == ValueType::Vector || k.type == ValueType::PointList) && k.components == 0)
+      e += " (one per dimension; the scene is " + std::to_string(dim_) + "D)";
+    return e;
+  }
+
+  template <class S>
+  KeyValue read_value(const KeySpec<S>& k, const toml::node& n, const std::string& path) const;
+
+  template <class S>
+  void check_unknown(const toml::table& t, const TableSchema<S>& schema, const std::string& prefix,
+                     const std::string& rel_prefix) const;
+
+  template <class S>
+  void apply_table(const toml::table& t, const TableSchema<S>& schema, S& out, const std::string& prefix) const;
+
+  std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) const;
+
+  // ---- whole-scene checks ----
+  void check_scene(const Scene& scene, const toml::table& root) const;
+  Box occupied_box(const BodySpec& b) const;
+  Box inner_box(const BodySpec& b) const;
+  void check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const;
+  const toml::node& node_or_table(const toml::table& t, const std::string& key) const {
+    const toml::node* n = t.get(key);
+    return n ? *n : static_cast<const toml::node&>(t);
+  }
+};
+
+std::string Parser::suggestion(const std::string& name, const std::vector<std::string>& candidates) const {
+  if (candidates.empty()) return {};
+  std::string best;
+  int best_d = std::numeric_limits<int>::max();
+  for (const auto& c : candidates) {
+    const int d = edit_distance(name, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  const int close = std::max<int>(2, static_cast<int>(std::max(name.size(), best.size()) / 3));
+  if (best_d <= close) return " (did you mean '" + best + "'?)";
+  return " (valid keys here: " + join(candidates, ", ") + ")";
+}
+
+template <class S>
+KeyValue Parser::read_value(const KeySpec<S>& k, const toml::node& n, const std::string& path) const {
+  const std::string expected = expected_of(k);
+  switch (k.type) {
+    case ValueType::Boolean:
+      if (const auto* b = n.as_boolean()) return b->get();
+      fail_value(n, path, expected);
+    case ValueType::Integer:
+      if (const auto* i = n.as_integer()) {
+        const std::int64_t v = i->get();
+        const bool ok = k.choices.empty()
+                            ? k.range.contains(static_cast<Real>(v))
+                            : std::find(k.choices.begin(), k.choices.end(), std::to_string(v)) != k.choices.end();
+        if (ok) return v;
+      }
+      fail_value(n, path, expected);
+    case ValueType::Number: {
+      const auto x = number_of(n);
+      if (!x) fail_value(n, path, expected);
+      if (!std::isfinite(*x)) fail_value(n, path, "a finite number" + expected.substr(std::string("a number").size()));
+      if (!k.range.contains(*x)) fail_value(n, path, expected);
+      return *x;
+    }
+    case ValueType::String:
+      if (const auto* s = n.as_string(); s && !s->get().empty()) return s->get();
+      fail_value(n, path, expected);
+    case ValueType::Choice:
+      if (const auto* s = n.as_string())
+        if (std::find(k.choices.begin(), k.choices.end(), s->get()) != k.choices.end()) return s->get();
+      fail_value(n, path, expected);
+    case ValueType::Vector:
+    case ValueType::PointList: {
+      const int comps = k.components > 0 ? k.components : dim_;
+      const auto* a = n.as_array();
+      if (!a) fail_value(n, path, expected);
+      auto read_point = [&](const toml::node& pn, const std::string& ppath) {
+        const auto* pa = pn.as_array();
+        if (!pa || pa->size() != static_cast<std::size_t>(comps)) fail_value(pn, ppath, expected);
+        std::vector<Real> v;
+        for (std::size_t i = 0; i < pa->size(); ++i) {
+          const toml::node& e = *pa->get(i);
+          const auto x = number_of(e);
+          const std::string epath = ppath + "[" + std::to_string(i) + "]";
+          if (!x || !std::isfinite(*x)) {
+            const std::string u = k.unit.empty() ? "" : " [" + k.unit + "]";
+            fail_at(locate(e.source(), path), path, epath + " = " + show(e) + ": expected a finite number" + u,
+                    "a finite number" + u);
+          }
+          v.push_back(*x);
+        }
+        return v;
+      };
+      if (k.type == ValueType::Vector) return read_point(n, path);
+      if (a->size() < static_cast<std::size_t>(k.min_points)) fail_value(n, path, expected);
+      std::vector<std::vector<Real>> pts;
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::node& pn = *a->get(i);
+        if (!pn.is_array()) fail_value(n, path, expected);
+        pts.push_back(read_point(pn, path + "[" + std::to_string(i) + "]"));
+      }
+      return pts;
+    }
+  }
+  fail_value(n, path, expected);
+}
+
+template <class S>
+void Parser::check_unknown(const toml::table& t, const TableSchema<S>& schema, const std::string& prefix,
+                           const std::string& rel_prefix) const {
+  for (auto&& [key, node] : t) {
+    const std::string rel = rel_prefix + std::string(key.str());
+    if (schema.find(rel)) continue;
+    const bool is_group = std::any_of(schema.keys.begin(), schema.keys.end(),
+                                      [&](const auto& k) { return k.name.rfind(rel + ".", 0) == 0; });
+    if (is_group && node.is_table()) {
+      check_unknown(*node.as_table(), schema, prefix, rel + ".");
+      continue;
+    }
+    const std::string path = prefix + rel;
+    if (is_group) fail_value(node, path, "a table of keys " + rel + ".*");
+    std::vector<std::string> names;
+    for (const auto& k : schema.keys) names.push_back(k.name);
+    fail_at(locate(key.source(), path), path,
+            "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + path + "'" + suggestion(rel, names));
+  }
+}
+
+template <class S>
+void Parser::apply_table(const toml::table& t, const TableSchema<S>& schema, S& out, const std::string& prefix) const {
+  const std::string table_path = prefix.empty() ? prefix : prefix.substr(0, prefix.size() - 1);
+  check_unknown(t, schema, prefix, "");
+  // Keys without a condition first: conditions refer to them (shape, kind).
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& k : schema.keys) {
+      const bool conditional = k.when.has_value() || k.only_dimension != 0;
+      if (conditional != (pass == 1)) continue;
+      const std::string path = prefix + k.name;
+      const toml::node* n = find_node(t, k.name);
+      if (!applies(k, schema, out)) {
+        if (!n) continue;
+        std::string why;
+        if (k.only_dimension != 0 && k.only_dimension != dim_) {
+          why = "applies only to " + std::to_string(k.only_dimension) + "D scenes (this one is " + std::to_string(dim_) +
+                "D)";
+        } else {
+          std::vector<std::string> quoted;
+          for (const auto& v : k.when->values) quoted.push_back("\"" + v + "\"");
+          why = "applies only when " + k.when->key + " = " + join(quoted, " or ") + " (here " + k.when->key + " = \"" +
+                condition_value(*k.when, schema, out) + "\")";
+        }
+        fail(*n, path, "key '" + path + "' " + why);
+      }
+      if (!n) {
+        if (k.required) {
+          const std::string expected = expected_of(k);
+          fail_at(locate(t.source(), path, table_path), path,
+                  "missing required key '" + path + "' (" + expected + ": " + k.doc + ")", expected);
+        }
+        continue;
+      }
+      k.set(out, read_value(k, *n, path));
+    }
+  }
+}
+
+// ---- overrides -------------------------------------------------------------------------------------
+
+void Parser::apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
+  for (const std::string& text : overrides) {
+    const SceneLocation where{file_, 0, 0, text};
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos) fail_at(where, "", "expected key=value, e.g. simulation.end_time_s=1.5", "key=value");
+    auto trim = [](std::string s) {
+      const auto b = s.find_first_not_of(" \t");
+      const auto e = s.find_last_not_of(" \t");
+      return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+    };
+    const std::string path = trim(text.substr(0, eq));
+    const std::string value_text = trim(text.substr(eq + 1));
+    std::vector<std::string> segs;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = path.find('.', start);
+      segs.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    for (const auto& s : segs)
+      if (s.empty()) fail_at(where, path, "key path '" + path + "' has an empty part", "a dotted key path");
+
+    // The value: TOML if it parses, else (unless it clearly meant to be TOML) a bare string.
+    toml::table value_doc;
+    try {
+      const std::string doc = "v = " + value_text;
+      value_doc = toml::parse(std::string_view(doc), std::string_view("--set"));
+    } catch (const toml::parse_error& e) {
+      const bool looks_toml = !value_text.empty() && std::string("[{\"'").find(value_text.front()) != std::string::npos;
+      if (looks_toml || value_text.empty())
+        fail_at(where, path, "the value is not valid TOML: " + std::string(e.description()), "a TOML value");
+      value_doc.insert_or_assign("v", value_text);
+    }
+    toml::node* value = value_doc.get("v");
+
+    toml::table* cur = &root;
+    std::string canon;
+    for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+      canon += (canon.empty() ? "" : ".") + segs[i];
+      toml::node* n = cur->get(segs[i]);
+      if (!n) {
+        cur->insert(segs[i], toml::table{});
+        n = cur->get(segs[i]);
+        overrides_.emplace(canon, text);
+      }
+      if (auto* t = n->as_table()) {
+        cur = t;
+      } else if (auto* a = n->as_array()) {
+        const std::string& idx = segs[++i];
+        if (i + 1 >= segs.size())
+          fail_at(where, canon, "cannot replace an element of '" + canon + "'; set a key inside it, e.g. " + canon +
+                                    ".0.name=...");
+        const bool digits = std::all_of(idx.begin(), idx.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const std::size_t k = digits && idx.size() < 9 ? std::stoul(idx) : std::numeric_limits<std::size_t>::max();
+        toml::table* element = k < a->size() ? a->get_as<toml::table>(k) : nullptr;
+        if (!element)
+          fail_at(where, canon + "." + idx,
+                  "there is no " + canon + "." + idx + " (the scene has " + std::to_string(a->size()) + " [[" + canon +
+                      "]] tables, numbered from 0)");
+        canon += "." + idx;
+        cur = element;
+      } else {
+        fail_at(where, canon, "'" + canon + "' is a value, not a table, so it has no key '" + segs[i + 1] + "'");
+      }
+    }
+    canon += (canon.empty() ? "" : ".") + segs.back();
+    value->visit([&](auto&& v) { cur->insert_or_assign(segs.back(), v); });
+    overrides_[canon] = text;
+  }
+}
+
+// ---- the scene ----------------------------------------------------------------------------------------
+
+Scene Parser::build(const toml::table& root) {
+  Scene scene;
+  scene.file = file_;
+
+  // Top-level tables: names and kinds.
+  for (auto&& [key, node] : root) {
+    const std::string name(key.str());
+    if (std::find(kTables.begin(), kTables.end(), name) == kTables.end()) {
+      std::vector<std::string> names(kTables.begin(), kTables.end());
+      fail_at(locate(key.source(), name), name,
+              "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + name + "'" + suggestion(name, names));
+    }
+    if (name == "body" || name == "probe") {
+      const auto* a = node.as_array();
+      const bool ok = a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_table(); });
+      if (!ok) fail_value(node, name, "an array of tables: write each as [[" + name + "]]");
+    } else if (!node.is_table()) {
+      fail_value(node, name, "a table: write [" + name + "]");
+    }
+  }
+
+  const toml::table* sim = root.get_as<toml::table>("simulation");
+  if (!sim) fail_at(no_line(), "simulation", "missing required table [simulation]", "a [simulation] table");
+  const toml::table* domain = root.get_as<toml::table>("domain");
+
+  // The dimension comes first: it fixes the length of every vector.
+  {
+    const KeySpec<Scene>* dk = schema_.simulation.find("dimension");
+    const toml::node* n = sim->get("dimension");
+    if (!n) {
+      const std::string e = describe_expected(*dk, 0);
+      fail_at(locate(sim->source(), "simulation.dimension", "simulation"), "simulation.dimension",
+              "missing required key 'simulation.dimension' (" + e + ": " + dk->doc + ")", e);
+    }
+    dim_ = static_cast<int>(std::get<std::int64_t>(read_value(*dk, *n, "simulation.dimension")));
+  }
+  apply_table(*sim, schema_.simulation, scene, "simulation.");
+  l0_ = scene.particle_spacing_m;
+  if (!domain) fail_at(no_line(), "domain", "missing required table [domain]", "a [domain] table");
+  apply_table(*domain, schema_.domain, scene, "domain.");
+  if (const auto* t = root.get_as<toml::table>("time_step")) apply_table(*t, schema_.time_step, scene.time_step, "time_step.");
+  if (const auto* t = root.get_as<toml::table>("mps")) apply_table(*t, schema_.mps, scene.mps, "mps.");
+  if (const auto* t = root.get_as<toml::table>("fluid")) {
+    scene.fluid.emplace();
+    apply_table(*t, schema_.fluid, *scene.fluid, "fluid.");
+  }
+  if (const auto* t = root.get_as<toml::table>("output")) apply_table(*t, schema_.output, scene.output, "output.");
+
+  if (const auto* mats = root.get_as<toml::table>("material")) {
+    for (auto&& [key, node] : *mats) {
+      const std::string name(key.str());
+      const std::string path = "material." + name;
+      const auto* t = node.as_table();
+      if (!t) fail_value(node, path, "a table: write [material." + name + "] with youngs_modulus_pa, poisson_ratio, density_kg_m3");
+      MaterialSpec m;
+      m.name = name;
+      apply_table(*t, schema_.material, m, path + ".");
+      scene.materials.push_back(m);
+    }
+  }
+
+  if (const auto* bodies = root.get_as<toml::array>("body")) {
+    for (std::size_t i = 0; i < bodies->size(); ++i) {
+      const toml::table& t = *bodies->get(i)->as_table();
+      BodySpec b;
+      apply_table(t, schema_.body, b, "body." + std::to_string(i) + ".");
+      b.source_line = static_cast<int>(t.source().begin.line);
+      if (b.shape.type == ShapeSpec::Type::Polygon) {
+        // The x-y bounding box of the outline (z keeps the extrusion range in 3D).
+        for (int a = 0; a < 2; ++a) {
+          b.shape.min_m[a] = std::numeric_limits<Real>::infinity();
+          b.shape.max_m[a] = -std::numeric_limits<Real>::infinity();
+          for (const Point& v : b.shape.vertices_m) {
+            b.shape.min_m[a] = std::min(b.shape.min_m[a], v[a]);
+            b.shape.max_m[a] = std::max(b.shape.max_m[a], v[a]);
+          }
+        }
+      }
+      scene.bodies.push_back(b);
+      body_tables_.push_back(&t);
+    }
+  }
+  if (const auto* probes = root.get_as<toml::array>("probe")) {
+    for (std::size_t i = 0; i < probes->size(); ++i) {
+      const toml::table& t = *probes->get(i)->as_table();
+      ProbeSpec p;
+      apply_table(t, schema_.probe, p, "probe." + std::to_string(i) + ".");
+      p.source_line = static_cast<int>(t.source().begin.line);
+      scene.probes.push_back(p);
+      probe_tables_.push_back(&t);
+    }
+  }
+
+  // Solid bodies take their material from a [material.NAME] table or a preset.
+  const auto presets = material_presets();
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const BodySpec& b = scene.bodies[i];
+    if (b.kind != BodyKind::Solid || find_material(scene, b.material)) continue;
+    const auto preset = std::find_if(presets.begin(), presets.end(), [&](const auto& m) { return m.name == b.material; });
+    if (preset != presets.end()) {
+      scene.materials.push_back(*preset);
+      continue;
+    }
+    std::vector<std::string> names;
+    for (const auto& m : presets) names.push_back(m.name);
+    for (const auto& m : scene.materials) names.push_back(m.name);
+    const std::string path = "body." + std::to_string(i) + ".material";
+    const std::string expected = "a preset (" + join(names, ", ") + ") or the NAME of a [material.NAME] table";
+    std::string hint = suggestion(b.material, names);
+    if (hint.find("did you mean") == std::string::npos) hint.clear();
+    fail(node_or_table(*body_tables_[i], "material"), path,
+         path + " = \"" + b.material + "\": unknown material" + hint + "; expected " + expected, expected);
+  }
+  std::sort(scene.materials.begin(), scene.materials.end(),
+            [](const MaterialSpec& a, const MaterialSpec& b) { return a.name < b.name; });
+
+  check_scene(scene, root);
+  scene.resolved_toml = resolved_scene_toml(scene);
+  return scene;
+}
+
+Box Parser::inner_box(const BodySpec& b) const {
+  Box box{b.shape.min_m, b.shape.max_m};
+  return box;
+}
+
+Box Parser::occupied_box(const BodySpec& b) const {
+  Box box = inner_box(b);
+  if (b.shape.type == ShapeSpec::Type::Tank) {
+    // Wall and dummy layers lie outside the inner box, (wall_layers + dummy_layers) l0 thick; an
+    // open top adds nothing above.
+    const Real t = (b.shape.wall_layers + b.shape.dummy_layers) * l0_;
+    for (int a = 0; a < dim_; ++a) {
+      box.lo[a] -= t;
+      if (!(b.shape.open_top && a == dim_ - 1)) box.hi[a] += t;
+    }
+  }
+  return box;
+}
+
+namespace {
+// Sign of the turn a -> b -> c in the x-y plane: > 0 counter-clockwise.
+Real orient(const Point& a, const Point& b, const Point& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+bool on_segment(const Point& a, const Point& b, const Point& p) {
+  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
+         p[1] <= std::max(a[1], b[1]);
+}
+// Closed segments [p1, p2] and [q1, q2] share at least one point.
+bool segments_intersect(const Point& p1, const Point& p2, const Point& q1, const Point& q2) {
+  const Real d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2), d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && on_segment(q1, q2, p1)) || (d2 == 0 && on_segment(q1, q2, p2)) ||
+         (d3 == 0 && on_segment(p1, p2, q1)) || (d4 == 0 && on_segment(p1, p2, q2));
+}
+}  // namespace
+
+void Parser::check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const {
+  const auto& v = b.shape.vertices_m;
+  const std::size_t n = v.size();
+  const toml::node& where = node_or_table(t, "vertices_m");
+  const std::string vpath = path + ".vertices_m";
+  const std::string expected = "a simple polygon: distinct consecutive vertices, edges that do not cross";
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& p = v[i];
+    const Point& q = v[(i + 1) % n];
+    if (p[0] == q[0] && p[1] == q[1])
+      fail(where, vpath,
+           vpath + ": vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " coincide; expected " +
+               expected,
+           expected);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Point &a = v[i], &b1 = v[(i + 1) % n], &c = v[j], &d = v[(j + 1) % n];
+      bool bad = false;
+      if (j == i + 1 || (i == 0 && j == n - 1)) {
+        // Adjacent edges share one vertex; they must not fold back onto each other.
+        const Point& shared = j == i + 1 ? b1 : a;
+        const Point& e1 = j == i + 1 ? a : b1;
+        const Point& e2 = j == i + 1 ? d : c;
+        const Real dot = (e1[0] - shared[0]) * (e2[0] - shared[0]) + (e1[1] - shared[1]) * (e2[1] - shared[1]);
+        bad = orient(shared, e1, e2) == 0 && dot > 0;
+      } else {
+        bad = segments_intersect(a, b1, c, d);
+      }
+      if (bad)
+        fail(where, vpath,
+             vpath + ": the polygon is self-intersecting (edge " + std::to_string(i) + "-" +
+                 std::to_string((i + 1) % n) + " meets edge " + std::to_string(j) + "-" + std::to_string((j + 1) % n) +
+                 "); expected " + expected,
+             expected);
+    }
+  }
+  Real area2 = 0;  // shoelace formula, twice the signed area
+  for (std::size_t i = 0; i < n; ++i) area2 += orient(Point{}, v[i], v[(i + 1) % n]);
+  if (area2 == 0) fail(where, vpath, vpath + ": the polygon has zero area; expected " + expected, expected);
+}
+
+void Parser::check_scene(const Scene& scene, const toml::table& root) const {
+  const int dim = dim_;
+  const Real eps = 1e-9 * l0_;
+  const auto& dom_t = *root.get_as<toml::table>("domain");
+  for (int a = 0; a < dim; ++a) {
+    if (!(scene.domain_min_m[a] < scene.domain_max_m[a])) {
+      const std::string e = "every component > domain.min_m = " + point_text(scene.domain_min_m, dim);
+      fail(node_or_table(dom_t, "max_m"), "domain.max_m",
+           "domain.max_m = " + point_text(scene.domain_max_m, dim) + ": expected " + e, e);
+    }
+  }
+  const Box domain{scene.domain_min_m, scene.domain_max_m};
+  auto inside = [&](const Box& b) {
+    for (int a = 0; a < dim; ++a)
+      if (b.lo[a] < domain.lo[a] - eps || b.hi[a] > domain.hi[a] + eps) return false;
+    return true;
+  };
+  auto volume_overlap = [&](const Box& x, const Box& y) {
+    for (int a = 0; a < dim; ++a)
+      if (std::min(x.hi[a], y.hi[a]) - std::max(x.lo[a], y.lo[a]) <= eps) return false;
+    return true;
+  };
+
+  if (scene.bodies.empty())
+    fail_at(no_line(), "body", "the scene has no bodies: expected at least one [[body]] table",
+            "at least one [[body]] table");
+
+  Real particles = 0;  // estimated particle count, for a sanity check on l0
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const BodySpec& b = scene.bodies[i];
+    const toml::table& t = *body_tables_[i];
+    const std::string path = "body." + std::to_string(i);
+    const std::string who = "body '" + b.name + "' (" + path + ")";
+
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scene.bodies[j].name == b.name)
+        fail(node_or_table(t, "name"), path + ".name",
+             path + ".name = \"" + b.name + "\": duplicate body name (body." + std::to_string(j) +
+                 " has it too); expected a unique name",
+             "a unique name");
+    }
+    if (b.shape.type == ShapeSpec::Type::Tank && b.kind != BodyKind::Wall)
+      fail(node_or_table(t, "kind"), path + ".kind",
+           path + ".kind = \"" + (b.kind == BodyKind::Fluid ? "fluid" : "solid") +
+               "\": expected \"wall\" for shape = \"tank\" (a tank is made of wall and dummy particles)",
+           "\"wall\"");
+    if (b.kind == BodyKind::Fluid && !scene.fluid)
+      fail(node_or_table(t, "kind"), path + ".kind",
+           who + " has kind = \"fluid\" but the scene has no [fluid] table; expected a [fluid] table (it switches "
+                 "the fluid model on)",
+           "a [fluid] table");
+
+    if (b.shape.type == ShapeSpec::Type::Polygon) {
+      check_polygon(b, t, path);
+      if (dim == 3 && !(b.shape.min_m[2] < b.shape.max_m[2])) {
+        const std::string e = "z0 < z1";
+        fail(node_or_table(t, "z_range_m"), path + ".z_range_m",
+             path + ".z_range_m = [" + format_toml_value(KeyValue{b.shape.min_m[2]}) + ", " +
+                 format_toml_value(KeyValue{b.shape.max_m[2]}) + "]: expected " + e,
+             e);
+      }
+    } else {
+      for (int a = 0; a < dim; ++a) {
+        if (!(b.shape.min_m[a] < b.shape.max_m[a])) {
+          const std::string e = "every component > " + path + ".min_m = " + point_text(b.shape.min_m, dim);
+          fail(node_or_table(t, "max_m"), path + ".max_m",
+               path + ".max_m = " + point_text(b.shape.max_m, dim) + ": expected " + e + " (min_m must be < max_m)", e);
+        }
+      }
+    }
+
+    const Box box = occupied_box(b);
+    if (!inside(box)) {
+      const std::string key = b.shape.type == ShapeSpec::Type::Polygon ? "vertices_m" : "max_m";
+      std::string what = box_text(box, dim);
+      if (b.shape.type == ShapeSpec::Type::Tank)
+        what += " (inner box grown by (wall_layers + dummy_layers) l0 for the walls)";
+      const std::string e = "a body inside the domain " + box_text(domain, dim);
+      fail(node_or_table(t, key), path + "." + key, who + " lies outside the domain: its box " + what + "; expected " + e,
+           e);
+    }
+    Real cells = 1;
+    for (int a = 0; a < dim; ++a) cells *= (box.hi[a] - box.lo[a]) / l0_ + 1;
+    particles += cells;
+  }
+
+  // Overlaps: bounding boxes of bodies must not share volume; a tank's inner box may hold others.
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const BodySpec& bi = scene.bodies[i];
+      const BodySpec& bj = scene.bodies[j];
+      const bool ti = bi.shape.type == ShapeSpec::Type::Tank, tj = bj.shape.type == ShapeSpec::Type::Tank;
+      const Box oi = occupied_box(bi), oj = occupied_box(bj);
+      bool overlap = false;
+      std::string detail = "their bounding boxes intersect";
+      if (ti != tj) {
+        // Non-tank X against tank T: the part of X inside T's outer box must lie in T's inner box.
+        const BodySpec& tank = ti ? bi : bj;
+        const Box x = ti ? oj : oi;
+        const Box outer = occupied_box(tank), inner = inner_box(tank);
+        Box cut = x;
+        for (int a = 0; a < dim; ++a) cut.lo[a] = std::max(x.lo[a], outer.lo[a]), cut.hi[a] = std::min(x.hi[a], outer.hi[a]);
+        if (volume_overlap(x, outer)) {
+          for (int a = 0; a < dim; ++a)
+            if (cut.lo[a] < inner.lo[a] - eps || cut.hi[a] > inner.hi[a] + eps) overlap = true;
+        }
+        detail = "it reaches into the wall layers of tank '" + tank.name + "' (whose inner box is " +
+                 box_text(inner, dim) + ")";
+      } else {
+        overlap = volume_overlap(oi, oj);
+      }
+      if (overlap) {
+        const std::string e = "bodies that do not overlap";
+        fail_at(locate(body_tables_[i]->source(), "body." + std::to_string(i)), "body." + std::to_string(i),
+                "body '" + bi.name + "' (body." + std::to_string(i) + ") overlaps body '" + bj.name + "' (body." +
+                    std::to_string(j) + "): " + detail + "; expected " + e,
+                e);
+      }
+    }
+  }
+
+  constexpr Real max_particles = static_cast<Real>(std::numeric_limits<Index>::max());
+  if (particles > max_particles) {
+    const auto* sim = root.get_as<toml::table>("simulation");
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "simulation.particle_spacing_m = " << format_toml_value(KeyValue{l0_}) << ": the bodies would hold about "
+        << particles << " particles, more than the " << max_particles
+        << " a 32-bit particle index can number; expected a larger spacing (is it in metres?)";
+    fail(node_or_table(*sim, "particle_spacing_m"), "simulation.particle_spacing_m", msg.str(), "a larger spacing");
+  }
+
+  for (std::size_t i = 0; i < scene.probes.size(); ++i) {
+    const ProbeSpec& p = scene.probes[i];
+    const toml::table& t = *probe_tables_[i];
+    const std::string path = "probe." + std::to_string(i);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scene.probes[j].name == p.name)
+        fail(node_or_table(t, "name"), path + ".name",
+             path + ".name = \"" + p.name + "\": duplicate probe name (probe." + std::to_string(j) +
+                 " has it too); expected a unique name",
+             "a unique name");
+    }
+    if (!inside(Box{p.position_m, p.position_m})) {
+      const std::string e = "a point inside the domain " + box_text(domain, dim);
+      fail(node_or_table(t, "position_m"), path + ".position_m",
+           path + ".position_m = " + point_text(p.position_m, dim) + ": expected " + e, e);
+    }
+  }
+}
+
+// ---- resolved TOML ----------------------------------------------------------------------------------
+
+template <class S>
+void emit_keys(std::ostringstream& out, const TableSchema<S>& schema, const S& s, int dim) {
+  for (const auto& k : schema.keys) {
+    if (k.only_dimension != 0 && k.only_dimension != dim) continue;
+    if (k.when) {
+      const KeySpec<S>* c = schema.find(k.when->key);
+      const KeyValue v = c ? c->get(s, dim) : KeyValue{};
+      const auto* str = std::get_if<std::string>(&v);
+      if (!str || std::find(k.when->values.begin(), k.when->values.end(), *str) == k.when->values.end()) continue;
+    }
+    out << k.name << " = " << format_toml_value(k.get(s, dim)) << "\n";
+  }
+}
+
+}  // namespace
+
+std::string resolved_scene_toml(const Scene& scene) {
+  const SceneSchema schema = make_scene_schema();
+  const int dim = scene.dimension;
+  std::ostringstream out;
+  out << "# Scene with every default filled in (written by mpsfsi; see docs/scenes.md).\n";
+  out << "\n[simulation]\n";
+  emit_keys(out, schema.simulation, scene, dim);
+  out << "\n[domain]\n";
+  emit_keys(out, schema.domain, scene, dim);
+  out << "\n[time_step]\n";
+  emit_keys(out, schema.time_step, scene.time_step, dim);
+  out << "\n[mps]\n";
+  emit_keys(out, schema.mps, scene.mps, dim);
+  if (scene.fluid) {
+    out << "\n[fluid]\n";
+    emit_keys(out, schema.fluid, *scene.fluid, dim);
+  }
+  for (const auto& m : scene.materials) {
+    out << "\n[material." << (is_bare_key(m.name) ? m.name : format_toml_value(KeyValue{m.name})) << "]\n";
+    emit_keys(out, schema.material, m, dim);
+  }
+  for (const auto& b : scene.bodies) {
+    out << "\n[[body]]\n";
+    emit_keys(out, schema.body, b, dim);
+  }
+  for (const auto& p : scene.probes) {
+    out << "\n[[probe]]\n";
+    emit_keys(out, schema.probe, p, dim);
+  }
+  out << "\n[output]\n";
+  emit_keys(out, schema.output, scene.output, dim);
+  return out.str();
+}
+
+Scene parse_scene_string(std::string_view text, const std::string& file_label, const std::vector<std::string>& overrides) {
+  Parser parser(file_label);
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(file_label));
+  } catch (const toml::parse_error& e) {
+    parser.fail_at({file_label, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column), {}},
+                   "", "TOML syntax error: " + std::string(e.description()), "valid TOML");
+  }
+  parser.apply_overrides(root, overrides);
+  return parser.build(root);
+}
+
+Scene parse_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError({path, 0, 0, {}}, "", "cannot open the scene file", "a readable TOML file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene_string(text.str(), path, overrides);
+}
+
+}  // namespace mpsfsi

@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: MIT
+// The list of every scene-file key. One line per key; see scene_schema.hpp for how to add one.
+#include "scene/scene_schema.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <limits>
+#include <cmath>
+#include <sstream>
+
+namespace mpsfsi {
+
+// ---- the keys ----------------------------------------------------------------------------------------
+
+namespace {
+
+TableSchema<Scene> simulation_keys() {
+  using S = Scene;
+  return {"simulation", "What is simulated, in how many dimensions, at which resolution and for how long.",
+          {
+              text<S>("name", &S::name, "Name of the scene; used in output file names.").require(),
+              integer_choice<S>("dimension", &S::dimension, {2, 3},
+                                "Number of space dimensions; every vector in the file has this many components.")
+                  .require(),
+              number<S>("particle_spacing_m", &S::particle_spacing_m, "m", bounds::gt(0),
+                        "Initial particle spacing l0 (the lattice constant of every body).")
+                  .require(),
+              number<S>("end_time_s", &S::end_time_s, "s", bounds::gt(0), "Simulated time at which the run stops.")
+                  .require(),
+              vector<S>("gravity_m_s2", &S::gravity_m_s2, "m/s^2",
+                        "Gravitational acceleration g, e.g. [0, -9.81] in 2D.")
+                  .require(),
+          }};
+}
+
+TableSchema<Scene> domain_keys() {
+  using S = Scene;
+  return {"domain", "The axis-aligned box that holds the whole simulation; every body and probe lies inside it.",
+          {
+              vector<S>("min_m", &S::domain_min_m, "m", "Lower corner of the domain.").require(),
+              vector<S>("max_m", &S::domain_max_m, "m", "Upper corner of the domain (> min_m in every component).")
+                  .require(),
+          }};
+}
+
+TableSchema<TimeStepSpec> time_step_keys() {
+  using S = TimeStepSpec;
+  return {"time_step", "Adaptive time step dt = min(C l0 / |u|max, c sqrt(l0 / |a|max), max_dt_s).",
+          {
+              number<S>("courant_number", &S::courant_number, "", bounds::gt_le(0, 1),
+                        "Courant number C in dt <= C l0 / |u|max."),
+              number<S>("acceleration_factor", &S::acceleration_factor, "", bounds::gt_le(0, 1),
+                        "Factor c in dt <= c sqrt(l0 / |a|max)."),
+              number<S>("max_dt_s", &S::max_dt_s, "s", bounds::gt(0), "Upper bound on the time step."),
+              number<S>("initial_dt_s", &S::initial_dt_s, "s", bounds::ge(0),
+                        "First time step; 0 derives it from gravity and max_dt_s."),
+          }};
+}
+
+TableSchema<MpsSpec> mps_keys() {
+  using S = MpsSpec;
+  return {"mps", "MPS kernel: weight function and influence radii (shared by fluid and solid).",
+          {
+              text_choice<S>("weight", &S::weight, {"koshizuka_oka", "lee"},
+                             "Weight function: koshizuka_oka w = re/r - 1 (Koshizuka & Oka 1996) or lee "
+                             "(non-singular, Lee et al. 2011)."),
+              number<S>("re_number_density_l0", &S::re_number_density_l0, "l0", bounds::gt_le(1, 8),
+                        "Influence radius of the particle number density and free-surface detection, in units of l0."),
+              number<S>("re_gradient_l0", &S::re_gradient_l0, "l0", bounds::gt_le(1, 8),
+                        "Influence radius of the gradient operator, in units of l0."),
+              number<S>("re_laplacian_l0", &S::re_laplacian_l0, "l0", bounds::gt_le(1, 8),
+                        "Influence radius of the Laplacian operator, in units of l0."),
+          }};
+}
+
+// Fluid developers: add [fluid] keys here, one line each (and the field in FluidSpec).
+TableSchema<FluidSpec> fluid_keys() {
+  using S = FluidSpec;
+  return {"fluid", "Fluid model. The table's presence switches the fluid step on; without it there is none.",
+          {
+              number<S>("density_kg_m3", &S::density_kg_m3, "kg/m^3", bounds::gt(0),
+                        "Reference density rho0 of the fluid."),
+              number<S>("kinematic_viscosity_m2_s", &S::kinematic_viscosity_m2_s, "m^2/s", bounds::ge(0),
+                        "Kinematic viscosity nu (water at 20 C: 1e-6)."),
+          }};
+}
+
+TableSchema<MaterialSpec> material_keys() {
+  using S = MaterialSpec;
+  return {"material", "A named linear-elastic solid material, referenced by body.material.",
+          {
+              number<S>("youngs_modulus_pa", &S::youngs_modulus_pa, "Pa", bounds::gt(0), "Young's modulus E.")
+                  .require(),
+              number<S>("poisson_ratio", &S::poisson_ratio, "", bounds::gt_lt(-1, 0.5), "Poisson's ratio nu.")
+                  .require(),
+              number<S>("density_kg_m3", &S::density_kg_m3, "kg/m^3", bounds::gt(0), "Density rho of the solid.")
+                  .require(),
+          }};
+}
+
+TableSchema<BodySpec> body_keys() {
+  using S = BodySpec;
+  auto shape_min = [](auto& b) -> auto& { return b.shape.min_m; };
+  auto shape_max = [](auto& b) -> auto& { return b.shape.max_m; };
+  // z extent of an extruded polygon: two numbers stored in min_m[2] and max_m[2].
+  auto z_range = schema_detail::base<S>("z_range_m", ValueType::Vector, "m",
+                                        "The polygon outline is extruded over z in [z0, z1].");
+  z_range.components = 2;
+  z_range.set = [](S& b, const KeyValue& v) {
+    const auto& c = std::get<std::vector<Real>>(v);
+    b.shape.min_m[2] = c.at(0);
+    b.shape.max_m[2] = c.at(1);
+  };
+  z_range.get = [](const S& b, int) { return KeyValue{std::vector<Real>{b.shape.min_m[2], b.shape.max_m[2]}}; };
+
+  return {"body", "One body: a block of fluid, an elastic solid or a rigid wall, laid out on the l0 lattice.",
+          {
+              text<S>("name", &S::name, "Unique name of the body.").require(),
+              choice<S>("kind", &S::kind, {{"fluid", BodyKind::Fluid}, {"solid", BodyKind::Solid}, {"wall", BodyKind::Wall}},
+                        "What the body is made of: fluid particles, elastic solid particles, or rigid wall particles.")
+                  .require(),
+              choice<S>("shape", [](auto& b) -> auto& { return b.shape.type; },
+                        {{"box", ShapeSpec::Type::Box}, {"polygon", ShapeSpec::Type::Polygon}, {"tank", ShapeSpec::Type::Tank}},
+                        "Geometry: an axis-aligned box, a polygon (extruded in 3D) or a tank (walls around a box; "
+                        "kind must be wall).")
+                  .require(),
+              vector<S>("min_m", shape_min, "m", "Lower corner of the box (for a tank: of its inner, fluid side).")
+                  .require()
+                  .only_when("shape", {"box", "tank"}),
+              vector<S>("max_m", shape_max, "m", "Upper corner of the box (for a tank: of its inner, fluid side).")
+                  .require()
+                  .only_when("shape", {"box", "tank"}),
+              point_list<S>("vertices_m", [](auto& b) -> auto& { return b.shape.vertices_m; }, "m", 3, 2,
+                            "Outline of the polygon in the x-y plane, vertices in order (either orientation), "
+                            "not self-intersecting.")
+                  .require()
+                  .only_when("shape", {"polygon"}),
+              z_range.require().only_when("shape", {"polygon"}).only_in_dimension(3),
+              boolean<S>("open_top", [](auto& b) -> auto& { return b.shape.open_top; },
+                         "No wall on the top (max side of the last axis) of the tank.")
+                  .only_when("shape", {"tank"}),
+              integer<S>("wall_layers", [](auto& b) -> auto& { return b.shape.wall_layers; }, bounds::ge(1),
+                         "Layers of wall particles (pressure unknowns) around the tank's inner box.")
+                  .only_when("shape", {"tank"}),
+              integer<S>("dummy_layers", [](auto& b) -> auto& { return b.shape.dummy_layers; }, bounds::ge(0),
+                         "Layers of dummy particles outside the wall layers (count in number density only).")
+                  .only_when("shape", {"tank"}),
+              vector<S>("velocity_m_s", &S::velocity_m_s, "m/s", "Initial velocity of every particle of the body."),
+              text<S>("material", &S::material,
+                      "Solid material: a built-in preset (aluminium, mild_steel, tin, rubber) or the NAME of a "
+                      "[material.NAME] table.")
+                  .require()
+                  .only_when("kind", {"solid"}),
+          }};
+}
+
+TableSchema<ProbeSpec> probe_keys() {
+  using S = ProbeSpec;
+  using Q = ProbeSpec::Quantity;
+  return {"probe", "A point where a quantity is sampled into probes.csv.",
+          {
+              text<S>("name", &S::name, "Unique column name in probes.csv.").require(),
+              choice<S>("quantity", &S::quantity,
+                        {{"pressure", Q::Pressure}, {"velocity", Q::Velocity}, {"displacement", Q::Displacement},
+                         {"force", Q::Force}},
+                        "Sampled quantity.")
+                  .require(),
+              vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
+              number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
+                        "Averaging radius; 0 means one particle spacing l0."),
+          }};
+}
+
+TableSchema<OutputSpec> output_keys() {
+  using S = OutputSpec;
+  return {"output", "What is written, and how often.",
+          {
+              number<S>("interval_s", &S::interval_s, "s", bounds::ge(0),
+                        "Simulated time between VTK frames; 0 writes only the first and the last."),
+              number<S>("probe_interval_s", &S::probe_interval_s, "s", bounds::ge(0),
+                        "Simulated time between probes.csv rows; 0 samples every step."),
+              boolean<S>("vtk", &S::vtk, "Write VTK frames."),
+              number<S>("checkpoint_interval_s", &S::checkpoint_interval_s, "s", bounds::ge(0),
+                        "Simulated time between HDF5 checkpoints; 0 writes one only at the end."),
+              integer<S>("checkpoints_kept", &S::checkpoints_kept, bounds::ge(1),
+                         "Most checkpoint files kept; older ones are deleted."),
+          }};
+}
+
+}  // namespace
+
+SceneSchema make_scene_schema() {
+  return {simulation_keys(), domain_keys(), time_step_keys(), mps_keys(), fluid_keys(),
+          material_keys(),   body_keys(),   probe_keys(),     output_keys()};
+}
+
+std::vector<MaterialSpec> material_presets() {
+  // name, Young's modulus E [Pa], Poisson's ratio nu, density rho [kg/m^3]
+  return {
+      {"aluminium", 67.5e9, 0.34, 2700},  // aluminium alloy (Antoci et al. 2007 elastic gate)
+      {"mild_steel", 210e9, 0.303, 7850},
+      {"tin", 50e9, 0.36, 5769},
+      {"rubber", 12e6, 0.4, 1100},  // rubber gate (Antoci et al. 2007)
+  };
+}
+
+// ---- ranges, descriptions, formatting ------------------------------------------------------------------
+
+bool NumberRange::contains(Real x) const {
+  if (min && (min_inclusive ? x < *min : x <= *min)) return false;
+  if (max && (max_inclusive ? x > *max : x >= *max)) return false;
+  return true;
+}
+
+namespace {
+std::string short_number(Real x) {
+  // Shortest text that reads back as x, without a forced ".0" (for prose: "> 0", "in (-1, 0.5)").
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+bool is_int_limit(Real x) {
+  return x == static_cast<Real>(std::numeric_limits<int>::max()) ||
+         x == static_cast<Real>(std::numeric_limits<int>::min());
+}
+}  // namespace
+
+std::string NumberRange::str() const {
+  // Bounds at an integer type's limits are implementation detail; leave them out.
+  const bool has_min = min && !is_int_limit(*min);
+  const bool has_max = max && !is_int_limit(*max);
+  if (has_min && has_max) {
+    return "in " + std::string(min_inclusive ? "[" : "(") + short_number(*min) + ", " + short_number(*max) +
+           (max_inclusive ? "]" : ")");
+  }
+  if (has_min) return (min_inclusive ? ">= " : "> ") + short_number(*min);
+  if (has_max) return (max_inclusive ? "<= " : "< ") + short_number(*max);
+  return {};
+}
+
+std::string describe_expected(ValueType type, const std::string& unit, const NumberRange& range,
+                              const std::vector<std::string>& choices, int components, int min_points, int dimension) {
+  const std::string u = unit.empty() ? "" : " [" + unit + "]";
+  const std::string r = range.str().empty() ? "" : " " + range.str();
+  auto count = [&](int n) { return n > 0 ? std::to_string(n) : dimension > 0 ? std::to_string(dimension) : "2 or 3"; };
+  auto join_choices = [&](bool quoted) {
+    std::string s;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      if (i > 0) s += i + 1 == choices.size() ? (choices.size() > 2 ? ", or " : " or ") : ", ";
+      s += quoted ? "\"" + choices[i] + "\"" : choices[i];
+    }
+    return s;
+  };
+  switch (type) {
+    case ValueType::Boolean: return "a boolean (true or false)";
+    case ValueType::Integer:
+      if (!choices.empty()) return "the integer " + join_choices(false);
+      return "an integer" + r;
+    case ValueType::Number: return "a number" + r + u;
+    case ValueType::String: return "a non-empty string";
+    case ValueType::Choice: return "one of " + join_choices(true);
+    case ValueType::Vector: return "an array of " + count(components) + " numbers" + u;
+    case ValueType::PointList:
+      return "an array of at least " + std::to_string(min_points) + " points, each an array of " + count(components) +
+             " numbers" + u;
+  }
+  return {};
+}
+
+namespace {
+std::string toml_real(Real x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::string s = short_number(x);
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string toml_string(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\t': out += "\\t"; break;
+      case '\n': out += "\\n"; break;
+      case '\f': out += "\\f"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string toml_reals(const std::vector<Real>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + toml_real(v[i]);
+  return s + "]";
+}
+}  // namespace
+
+std::string format_toml_value(const KeyValue& value) {
+  struct Visitor {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(Real x) const { return toml_real(x); }
+    std::string operator()(const std::string& s) const { return toml_string(s); }
+    std::string operator()(const std::vector<Real>& v) const { return toml_reals(v); }
+    std::string operator()(const std::vector<std::vector<Real>>& pts) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < pts.size(); ++i) s += (i ? ", " : "") + toml_reals(pts[i]);
+      return s + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+// ---- docs/scenes.md key table ----------------------------------------------------------------------
+
+namespace {
+std::string type_name(ValueType t, int components) {
+  switch (t) {
+    case ValueType::Boolean: return "boolean";
+    case ValueType::Integer: return "integer";
+    case ValueType::Number: return "number";
+    case ValueType::String: return "string";
+    case ValueType::Choice: return "string (choice)";
+    case ValueType::Vector: return components > 0 ? "array of " + std::to_string(components) + " numbers" : "vector";
+    case ValueType::PointList:
+      return components > 0 ? "array of points (" + std::to_string(components) + " numbers each)"
+                            : "array of vectors";
+  }
+  return {};
+}
+
+// A '|' inside a cell would end it: escape it.
+std::string escape_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+template <class S>
+void markdown_rows(std::ostringstream& out, const TableSchema<S>& table, const std::string& prefix) {
+  const S defaults{};
+  for (const auto& k : table.keys) {
+    std::string allowed;
+    switch (k.type) {
+      case ValueType::Integer:
+      case ValueType::Number: {
+        if (k.choices.empty()) {
+          allowed = k.range.str();
+        } else {
+          for (std::size_t i = 0; i < k.choices.size(); ++i)
+            allowed += (i ? (i + 1 == k.choices.size() ? " or " : ", ") : "") + k.choices[i];
+        }
+        break;
+      }
+      case ValueType::Choice: allowed = describe_expected(k, 0); break;
+      case ValueType::String: allowed = "non-empty"; break;
+      case ValueType::PointList: allowed = "at least " + std::to_string(k.min_points) + " points"; break;
+      case ValueType::Boolean:
+      case ValueType::Vector: break;
+    }
+    if (allowed.empty()) allowed = "any";
+
+    std::string def;
+    if (k.required) {
+      def = "required";
+    } else {
+      const KeyValue v = k.get(defaults, 2);
+      if (const auto* vec = std::get_if<std::vector<Real>>(&v); vec && k.components == 0) {
+        bool all_zero = true;
+        for (Real x : *vec) all_zero = all_zero && x == 0;
+        def = all_zero ? "zero vector" : "`" + format_toml_value(v) + "`";
+      } else {
+        def = "`" + format_toml_value(v) + "`";
+      }
+    }
+
+    std::string meaning = k.doc;
+    if (k.when) {
+      meaning += " Only for " + k.when->key + " = ";
+      for (std::size_t i = 0; i < k.when->values.size(); ++i)
+        meaning += (i ? (i + 1 == k.when->values.size() ? " or " : ", ") : "") + std::string("`") + k.when->values[i] + "`";
+      meaning += ".";
+    }
+    if (k.only_dimension > 0) meaning += " Only in " + std::to_string(k.only_dimension) + "D scenes.";
+    out << "| `" << prefix << k.name << "` | " << type_name(k.type, k.components) << " | "
+        << (k.unit.empty() ? "-" : k.unit) << " | " << def << " | " << escape_cell(allowed) << " | "
+        << escape_cell(meaning) << " |\n";
+  }
+}
+}  // namespace
+
+std::string scene_schema_markdown() {
+  const SceneSchema s = make_scene_schema();
+  std::ostringstream out;
+  out << "| Key | Type | Unit | Default | Allowed | Meaning |\n";
+  out << "|---|---|---|---|---|---|\n";
+  markdown_rows(out, s.simulation, "simulation.");
+  markdown_rows(out, s.domain, "domain.");
+  markdown_rows(out, s.time_step, "time_step.");
+  markdown_rows(out, s.mps, "mps.");
+  markdown_rows(out, s.fluid, "fluid.");
+  markdown_rows(out, s.material, "material.NAME.");
+  markdown_rows(out, s.body, "body[].");
+  markdown_rows(out, s.probe, "probe[].");
+  markdown_rows(out, s.output, "output.");
+  return out.str();
+}
+
+}  // namespace mpsfsi

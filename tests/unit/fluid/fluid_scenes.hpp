@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// Test-only scenes for the fluid: a fluid box in a tank of wall + dummy layers, built with the
+// scene-independent geometry helpers, kinds sorted.
+#pragma once
+
+#include "core/geometry.hpp"
+#include "core/particles.hpp"
+#include "core/types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mpsfsi::test {
+
+/// Fluid in [fluid_min, fluid_max) inside a tank whose inner box is [tank_min, tank_max], with
+/// 1 wall layer and 2 dummy layers (open top). Kinds sorted.
+template <int Dim>
+void build_tank_scene(ParticleSystem<Dim>& ps, const Vec<Dim>& fluid_min, const Vec<Dim>& fluid_max,
+                      const Vec<Dim>& tank_min, const Vec<Dim>& tank_max, Real l0, bool open_top = true) {
+  const auto fluid = fill_box<Dim>(fluid_min, fluid_max, l0);
+  const auto layers = tank_layers<Dim>(tank_min, tank_max, l0, 1, 2, open_top);
+  ps.add_particles(Kind::Fluid, fluid, 0);
+  ps.add_particles(Kind::Wall, layers.wall, 1);
+  ps.add_particles(Kind::Dummy, layers.dummy, 1);
+  ps.sort_by_kind();
+}
+
+/// Fluid block only (no walls), kinds sorted.
+template <int Dim>
+void build_block_scene(ParticleSystem<Dim>& ps, const Vec<Dim>& fluid_min, const Vec<Dim>& fluid_max, Real l0) {
+  ps.add_particles(Kind::Fluid, fill_box<Dim>(fluid_min, fluid_max, l0), 0);
+  ps.sort_by_kind();
+}
+
+}  // namespace mpsfsi::test

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Install dependencies (idempotent), build, and run the main example scene.
+# Results go to out/main-example/ (particles.pvd for ParaView, probes.csv, summary.json).
+# Usage: tools/run-example.sh [SCENE.toml] [extra mpsfsi run arguments...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+cmake --preset release
+cmake --build --preset release --target mpsfsi_app
+scene="${1:-examples/dam_break/scene.toml}"
+shift || true
+./build/release/mpsfsi run "$scene" --out out/main-example "$@"
+echo "Open out/main-example/particles.pvd in ParaView; probes in out/main-example/probes.csv."
