@@ -20,6 +20,10 @@ foreach(dir IN LISTS unit_dirs)
   target_compile_definitions(${target} PRIVATE
     MPSFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPSFSI_BINARY_PATH="$<TARGET_FILE:mpsfsi_app>")
   add_dependencies(${target} mpsfsi_app)
+  if(area STREQUAL "io")
+    # The I/O tests read files back with VTK's own reader.
+    target_link_libraries(${target} PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${area}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
@@ -27,3 +31,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
+
+# find_package(mpsfsi) from an installed tree works for a downstream project.
+add_test(NAME install.find_package_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check-install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.find_package_consumer PROPERTIES LABELS install TIMEOUT 300)

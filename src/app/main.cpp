@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mpsfsi: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "mpsfsi: error: %s: %s\n", scene_path.c_str(), e.what());
+    std::fprintf(stderr, "mpsfsi: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const mpsfsi::NumericalFailure& e) {
     std::fprintf(stderr, "\nmpsfsi: %s\n", e.what());

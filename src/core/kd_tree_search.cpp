@@ -90,7 +90,11 @@ struct KdTreeSearch<Dim>::Impl {
   std::size_t search(const Vec<Dim>& q, Real radius, Index self, Index* row, std::size_t capacity) const {
     const Real r2 = radius * radius;
     ExactRadiusResult<Dim> result{points.data(), q, r2, r2 * (1 + kWiden), self, row, capacity, 0};
-    tree->findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0f, false));
+#if NANOFLANN_VERSION >= 0x150
+    tree->findNeighbors(result, q.data(), nanoflann::SearchParameters(0.0f, false));
+#else
+    tree->findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0f, false));  // nanoflann 1.4
+#endif
     return result.found;
   }
 };

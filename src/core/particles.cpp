@@ -77,6 +77,13 @@ void ParticleSystem<Dim>::update_ranges() {
 }
 
 template <int Dim>
+void ParticleSystem<Dim>::restore_next_id() {
+  std::int32_t next = 0;
+  for (std::int32_t i : fields_[id]) next = std::max(next, i + 1);
+  next_id_ = next;
+}
+
+template <int Dim>
 bool ParticleSystem<Dim>::ranges_valid() const {
   const auto kd = fields_[kind];
   for (std::size_t k = 0; k < kKindCount; ++k)

@@ -61,6 +61,10 @@ class ParticleSystem {
   [[nodiscard]] Range range(Kind k) const { return ranges_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] Index count(Kind k) const { return range(k).size(); }
 
+  /// After the id field was overwritten wholesale (checkpoint restore): new particles continue
+  /// numbering after the largest id present.
+  void restore_next_id();
+
   /// True when the kind field is sorted and the cached ranges match it.
   [[nodiscard]] bool ranges_valid() const;
 

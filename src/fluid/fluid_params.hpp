@@ -33,10 +33,13 @@ enum class SurfaceConfirmation {
 
 /// Scalar pair difference of the pressure gradient in the corrector.
 enum class PressureGradientForm {
-  /// (p_i + p_j) - (phat_i + phat_j): CMPS, Khayyer & Gotoh (2008). Pair force equal and opposite.
+  /// (p_i + p_j) - (phat_i + phat_j): CMPS as written by Khayyer & Gotoh (2008). Pair force equal
+  /// and opposite, but for a linear p on a regular lattice the pair term is constant and the gradient
+  /// vanishes: measured 5.2 x rho g H in the still tank (docs/fluid.md). Kept for comparison only.
   Antisymmetric,
-  /// p_i + p_j: the antisymmetric form without the local-minimum shift (Oochi et al. 2010 form,
-  /// "symmetric sum"); first-order consistent on a regular lattice. Pair force equal and opposite.
+  /// p_i + p_j (default): the antisymmetric pair form without the local-minimum shift (the
+  /// "p_i + p_j" form of Oochi et al. 2010, polymps gradient type 1); exact for linear p on a full
+  /// regular lattice, repulsive for p >= 0. Pair force equal and opposite.
   SymmetricSum,
   /// p_j - phat_i: Koshizuka & Oka (1996). Not antisymmetric.
   Original,
@@ -94,7 +97,7 @@ struct FluidParams {
   LaplacianForm laplacian = LaplacianForm::Standard;
   PpeSource source = PpeSource::Mixed;
   Real mixed_source_gamma = 0.01;        ///< gamma of the Tanaka-Masunaga source (0 < gamma <= 1)
-  Real compressibility_1_pa = 1e-9;      ///< alpha_c: adds -alpha_c rho/dt^2 p_i to the PPE row [1/Pa]
+  Real compressibility_1_pa = 1e-8;      ///< alpha_c: adds -alpha_c rho/dt^2 p_i to the PPE row [1/Pa]
   Real ppe_relative_tolerance = 1e-8;    ///< stop when |b - A p| <= tol |b|
   int ppe_max_iterations = 20000;        ///< safety limit; reaching it is non-convergence
   PpePreconditioner preconditioner = PpePreconditioner::IncompleteCholesky;
@@ -115,7 +118,7 @@ struct FluidParams {
   bool collision_with_boundaries = true;  ///< fluid also collides with wall/dummy/solid (they receive nothing)
 
   // ---- pressure gradient -----------------------------------------------------------------------------
-  PressureGradientForm gradient = PressureGradientForm::Antisymmetric;
+  PressureGradientForm gradient = PressureGradientForm::SymmetricSum;
   Real gc_min_rcond = 0.2;  ///< GC: reciprocal condition number below which C_i falls back to d I
 
   // ---- neighbour list ----------------------------------------------------------------------------------

@@ -8,6 +8,12 @@
 namespace mpsfsi {
 
 template <int Dim>
+void source_velocity(std::span<const Vec<Dim>> u, Range fluid, const Vec<Dim>& g, Real dt, std::span<Vec<Dim>> v) {
+  const Vec<Dim> dv = dt * g;
+  for_each_index(0, static_cast<Index>(u.size()), [&](Index i) { v[i] = fluid.contains(i) ? u[i] : Vec<Dim>(u[i] + dv); });
+}
+
+template <int Dim>
 void velocity_divergence(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> u, const NeighborList& nl,
                          const Weight& w, Real n0, std::span<const PpeRole> roles, std::span<Real> out) {
   const Real re2 = w.re * w.re;
@@ -68,6 +74,8 @@ void hs_ecs_source(std::span<const PpeRole> roles, std::span<const Real> dndt_st
   });
 }
 
+template void source_velocity<2>(std::span<const Vec<2>>, Range, const Vec<2>&, Real, std::span<Vec<2>>);
+template void source_velocity<3>(std::span<const Vec<3>>, Range, const Vec<3>&, Real, std::span<Vec<3>>);
 template void velocity_divergence<2>(std::span<const Vec<2>>, std::span<const Vec<2>>, const NeighborList&,
                                      const Weight&, Real, std::span<const PpeRole>, std::span<Real>);
 template void velocity_divergence<3>(std::span<const Vec<3>>, std::span<const Vec<3>>, const NeighborList&,

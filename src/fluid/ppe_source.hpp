@@ -2,6 +2,15 @@
 // Right-hand side of the PPE, written for  <lap p>_i - alpha_c (rho/dt^2) p_i = RHS_i
 // (method.md §1.3). Sign logic: compression (n* > n0, div u* < 0, Dn/Dt > 0) makes RHS negative,
 // which makes p_i a local maximum, i.e. positive pressure.
+//
+// Velocities seen by the source (source_velocity): fluid u*, every other particle u_b + dt g.
+// The PPE gives Excluded neighbours the hydrostatic value p_j = p_i + rho g.r_ij, i.e. the wall
+// condition dp/dn = rho g.n, which is the projection condition dp/dn = (rho/dt)(u* - u_b).n for
+// u*.n = (u^n + dt g).n with u^n.n = u_b.n. The normal jump dt g.n of u* at a wall is therefore
+// already carried by the boundary condition; counting it again in div u* (wall velocity u_b) would
+// double the wall flux and give about twice the hydrostatic pressure (measured: 1.77 rho g H on
+// the first step of the still tank). Giving the boundary particles the same dt g increment removes
+// that jump and nothing else (g is uniform, so its divergence vanishes in the fluid).
 #pragma once
 
 #include "core/neighbor_list.hpp"
@@ -12,6 +21,10 @@
 #include <span>
 
 namespace mpsfsi {
+
+/// v_i = u*_i for fluid (i in `fluid`), u_i + dt g otherwise.
+template <int Dim>
+void source_velocity(std::span<const Vec<Dim>> u, Range fluid, const Vec<Dim>& g, Real dt, std::span<Vec<Dim>> v);
 
 /// <div u>_i = (d/n0) sum_j (u_j - u_i).r_ij w_ij / r^2 (Koshizuka & Oka 1996), at every PPE unknown.
 /// Wall, dummy and solid velocities enter u_j: that is how moving boundaries drive the fluid.

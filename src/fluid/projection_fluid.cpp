@@ -142,7 +142,7 @@ void ProjectionFluid<Dim>::begin_step() {
   const Index n = ps_.size();
   fluid_ = ps_.range(Kind::Fluid);
   end_non_dummy_ = ps_.range(Kind::Dummy).begin;
-  for (auto* v : {&x_n_, &u_n_, &du_, &accel_}) resize_scratch(*v, n);
+  for (auto* v : {&x_n_, &u_n_, &du_, &accel_, &source_velocity_}) resize_scratch(*v, n);
   for (auto* v : {&n_k_, &dndt_k_, &dndt_star_, &divergence_, &source_, &p_hat_, &centroid_deviation_})
     resize_scratch(*v, n);
   resize_scratch(neighbor_count_, n);
@@ -235,9 +235,9 @@ template <int Dim>
 void ProjectionFluid<Dim>::assemble_pressure_equation(Real dt, FluidStepStats& stats) {
   PhaseTimer timer(stats.timings.ppe_assembly_s);
   const auto xs = ps_[ps_.position];
-  const auto us = ps_[ps_.velocity];
   const std::span<const VecD> x(xs.data(), xs.size());
-  const std::span<const VecD> u(us.data(), us.size());
+  source_velocity<Dim>(ps_[ps_.velocity], fluid_, params_.gravity<Dim>(), dt, source_velocity_);
+  const std::span<const VecD> u(source_velocity_.data(), source_velocity_.size());
   const auto n = ps_[ps_.number_density];
   const Real rho = params_.density_kg_m3;
   const std::span<const PpeRole> roles(roles_.data(), roles_.size());

@@ -126,7 +126,7 @@ class ProjectionFluid {
   Real predicted_displacement_ = 0;
   Range fluid_{};
   Index end_non_dummy_ = 0;
-  std::vector<VecD> x_n_, u_n_, du_, accel_;
+  std::vector<VecD> x_n_, u_n_, du_, accel_, source_velocity_;
   std::vector<Real> n_k_, dndt_k_, dndt_star_, divergence_, source_, p_hat_, centroid_deviation_;
   std::vector<std::int32_t> neighbor_count_;
   std::vector<std::uint8_t> fluid_nearby_;

@@ -305,6 +305,7 @@ CheckpointState read_checkpoint(const std::filesystem::path& path, ParticleSyste
       if (i > 0 && kd[i] < kd[i - 1]) fail(path, "field 'kind' is not sorted by kind");
     }
     particles.sort_by_kind();
+    particles.restore_next_id();
     return info.state;
   } catch (const H5::Exception& e) {
     fail(path, "HDF5 error while reading: " + h5_message(e));

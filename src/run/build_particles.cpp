@@ -79,8 +79,9 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
       particles.add_particles(particle_kind(body.kind), pts, id);
     }
     if (particles.size() == before)
-      throw std::invalid_argument("body '" + body.name + "' contains no particle at spacing " + std::to_string(l0) +
-                                  " m: its region is smaller than the particle spacing");
+      throw std::invalid_argument(scene.file + ":" + std::to_string(body.source_line) + ": body '" + body.name +
+                                  "' contains no particle at particle_spacing_m = " + std::to_string(l0) +
+                                  ": expected a region at least one particle spacing wide");
     // Initial velocity of fluid and solid bodies.
     if (body.kind != BodyKind::Wall) {
       const Vec<Dim> u = to_vec<Dim>(body.velocity_m_s);

@@ -298,10 +298,17 @@ void Parser::check_unknown(const toml::table& t, const TableSchema<S>& schema, c
     }
     const std::string path = prefix + rel;
     if (is_group) fail_value(node, path, "a table of keys " + rel + ".*");
+    // Candidates: the names at this level (a dotted key contributes its first part here).
     std::vector<std::string> names;
-    for (const auto& k : schema.keys) names.push_back(k.name);
+    for (const auto& k : schema.keys) {
+      if (k.name.rfind(rel_prefix, 0) != 0) continue;
+      const std::string rest = k.name.substr(rel_prefix.size());
+      const std::string first = rest.substr(0, rest.find('.'));
+      if (std::find(names.begin(), names.end(), first) == names.end()) names.push_back(first);
+    }
     fail_at(locate(key.source(), path), path,
-            "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + path + "'" + suggestion(rel, names));
+            "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + path + "'" +
+                suggestion(std::string(key.str()), names));
   }
 }
 

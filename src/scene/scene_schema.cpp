@@ -14,6 +14,8 @@ namespace mpsfsi {
 
 namespace {
 
+using namespace keys;
+
 TableSchema<Scene> simulation_keys() {
   using S = Scene;
   return {"simulation", "What is simulated, in how many dimensions, at which resolution and for how long.",
@@ -103,7 +105,7 @@ TableSchema<BodySpec> body_keys() {
   auto shape_min = [](auto& b) -> auto& { return b.shape.min_m; };
   auto shape_max = [](auto& b) -> auto& { return b.shape.max_m; };
   // z extent of an extruded polygon: two numbers stored in min_m[2] and max_m[2].
-  auto z_range = schema_detail::base<S>("z_range_m", ValueType::Vector, "m",
+  auto z_range = custom<S>("z_range_m", ValueType::Vector, "m",
                                         "The polygon outline is extruded over z in [z0, z1].");
   z_range.components = 2;
   z_range.set = [](S& b, const KeyValue& v) {
@@ -140,8 +142,10 @@ TableSchema<BodySpec> body_keys() {
                          "No wall on the top (max side of the last axis) of the tank.")
                   .only_when("shape", {"tank"}),
               integer<S>("wall_layers", [](auto& b) -> auto& { return b.shape.wall_layers; }, bounds::ge(1),
-                         "Layers of wall particles (pressure unknowns) around the tank's inner box.")
-                  .only_when("shape", {"tank"}),
+                         "Layers of wall particles (pressure unknowns) on the surface of a wall body: around a "
+                         "tank's inner box, or the outer layers of a wall box or polygon (the rest of it is dummy "
+                         "particles).")
+                  .only_when("kind", {"wall"}),
               integer<S>("dummy_layers", [](auto& b) -> auto& { return b.shape.dummy_layers; }, bounds::ge(0),
                          "Layers of dummy particles outside the wall layers (count in number density only).")
                   .only_when("shape", {"tank"}),
@@ -273,7 +277,18 @@ std::string toml_real(Real x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   std::string s = short_number(x);
-  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  if (const auto e = s.find('e'); e != std::string::npos) {
+    // to_chars writes "2e-04", "2.1e+11": drop the '+' and the exponent's leading zeros.
+    std::string exponent = s.substr(e + 1);
+    std::string sign;
+    if (exponent[0] == '+' || exponent[0] == '-') {
+      if (exponent[0] == '-') sign = "-";
+      exponent.erase(0, 1);
+    }
+    exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+    return s.substr(0, e) + "e" + sign + exponent;
+  }
+  if (s.find('.') == std::string::npos) s += ".0";
   return s;
 }
 

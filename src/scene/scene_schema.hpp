@@ -5,7 +5,7 @@
 // Everything the parser checks, every default it fills in, the resolved TOML it writes and the key
 // table in docs/scenes.md are generated from this list. To add a key:
 //   1. add the field (with its default value) to the struct in scene/scene.hpp;
-//   2. add one line to the table's key list in scene/scene_schema.cpp, e.g.
+//   2. add one line to the table's key list in scene/scene_schema.cpp, e.g. (keys:: builders)
 //        number<FluidSpec>("density_kg_m3", &FluidSpec::density_kg_m3, "kg/m^3", bounds::gt(0),
 //                          "Reference density rho0 of the fluid.")
 //   3. regenerate the table in docs/scenes.md (MPSFSI_UPDATE_DOCS=1 ./unit_scene, see docs/scenes.md).
@@ -168,15 +168,19 @@ std::string describe_expected(const KeySpec<S>& key, int dimension) {
 }
 
 // ---- key builders: one call per key ----------------------------------------------------------------
+// In namespace mpsfsi::keys (so that `vector`, `number`, `text` do not clash with other names).
 // `ref` is a member pointer (&FluidSpec::density_kg_m3) or a generic lambda returning a reference
 // ([](auto& b) -> auto& { return b.shape.min_m; }); it is applied with std::invoke.
 
-namespace schema_detail {
+namespace keys {
+
 template <class S, class Ref>
 using field_t = std::remove_cvref_t<std::invoke_result_t<Ref, S&>>;
 
+/// A key with no binding yet: set `set`, `get` (and `components`, ...) yourself, for bindings the
+/// builders below do not cover.
 template <class S>
-KeySpec<S> base(std::string name, ValueType type, std::string unit, std::string doc) {
+KeySpec<S> custom(std::string name, ValueType type, std::string unit, std::string doc) {
   KeySpec<S> k;
   k.name = std::move(name);
   k.type = type;
@@ -184,12 +188,11 @@ KeySpec<S> base(std::string name, ValueType type, std::string unit, std::string 
   k.doc = std::move(doc);
   return k;
 }
-}  // namespace schema_detail
 
 /// A real number with a unit and an allowed range.
 template <class S, class Ref>
 KeySpec<S> number(std::string name, Ref ref, std::string unit, NumberRange range, std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::Number, std::move(unit), std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::Number, std::move(unit), std::move(doc));
   k.range = range;
   k.set = [ref](S& s, const KeyValue& v) { std::invoke(ref, s) = std::get<Real>(v); };
   k.get = [ref](const S& s, int) { return KeyValue{static_cast<Real>(std::invoke(ref, s))}; };
@@ -199,8 +202,8 @@ KeySpec<S> number(std::string name, Ref ref, std::string unit, NumberRange range
 /// An integer (bound to an int-like member); unbounded ends default to the member type's limits.
 template <class S, class Ref>
 KeySpec<S> integer(std::string name, Ref ref, NumberRange range, std::string doc) {
-  using T = schema_detail::field_t<S, Ref>;
-  auto k = schema_detail::base<S>(std::move(name), ValueType::Integer, "", std::move(doc));
+  using T = field_t<S, Ref>;
+  auto k = custom<S>(std::move(name), ValueType::Integer, "", std::move(doc));
   if (!range.min) range.min = static_cast<Real>(std::numeric_limits<T>::min()), range.min_inclusive = true;
   if (!range.max) range.max = static_cast<Real>(std::numeric_limits<T>::max()), range.max_inclusive = true;
   k.range = range;
@@ -219,7 +222,7 @@ KeySpec<S> integer_choice(std::string name, Ref ref, std::vector<int> values, st
 
 template <class S, class Ref>
 KeySpec<S> boolean(std::string name, Ref ref, std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::Boolean, "", std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::Boolean, "", std::move(doc));
   k.set = [ref](S& s, const KeyValue& v) { std::invoke(ref, s) = std::get<bool>(v); };
   k.get = [ref](const S& s, int) { return KeyValue{static_cast<bool>(std::invoke(ref, s))}; };
   return k;
@@ -228,7 +231,7 @@ KeySpec<S> boolean(std::string name, Ref ref, std::string doc) {
 /// A non-empty string.
 template <class S, class Ref>
 KeySpec<S> text(std::string name, Ref ref, std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::String, "", std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::String, "", std::move(doc));
   k.set = [ref](S& s, const KeyValue& v) { std::invoke(ref, s) = std::get<std::string>(v); };
   k.get = [ref](const S& s, int) { return KeyValue{std::string(std::invoke(ref, s))}; };
   return k;
@@ -236,9 +239,9 @@ KeySpec<S> text(std::string name, Ref ref, std::string doc) {
 
 /// One of a fixed list of names, each mapped to a value of the member's type (an enum or a string).
 template <class S, class Ref>
-KeySpec<S> choice(std::string name, Ref ref, std::vector<std::pair<std::string, schema_detail::field_t<S, Ref>>> options,
+KeySpec<S> choice(std::string name, Ref ref, std::vector<std::pair<std::string, field_t<S, Ref>>> options,
                   std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::Choice, "", std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::Choice, "", std::move(doc));
   for (const auto& o : options) k.choices.push_back(o.first);
   k.set = [ref, options](S& s, const KeyValue& v) {
     for (const auto& o : options)
@@ -263,7 +266,7 @@ KeySpec<S> text_choice(std::string name, Ref ref, std::vector<std::string> names
 /// A Point with as many components as the scene has dimensions (the rest stay 0).
 template <class S, class Ref>
 KeySpec<S> vector(std::string name, Ref ref, std::string unit, std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::Vector, std::move(unit), std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::Vector, std::move(unit), std::move(doc));
   k.set = [ref](S& s, const KeyValue& v) {
     Point p{};
     const auto& c = std::get<std::vector<Real>>(v);
@@ -280,7 +283,7 @@ KeySpec<S> vector(std::string name, Ref ref, std::string unit, std::string doc) 
 /// A list of Points (at least `min_points`), each with `dimension` components unless `components` > 0.
 template <class S, class Ref>
 KeySpec<S> point_list(std::string name, Ref ref, std::string unit, int min_points, int components, std::string doc) {
-  auto k = schema_detail::base<S>(std::move(name), ValueType::PointList, std::move(unit), std::move(doc));
+  auto k = custom<S>(std::move(name), ValueType::PointList, std::move(unit), std::move(doc));
   k.min_points = min_points;
   k.components = components;
   k.set = [ref](S& s, const KeyValue& v) {
@@ -300,5 +303,7 @@ KeySpec<S> point_list(std::string name, Ref ref, std::string unit, int min_point
   };
   return k;
 }
+
+}  // namespace keys
 
 }  // namespace mpsfsi

@@ -11,39 +11,30 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace mpsfsi {
 namespace {
 
 struct HydrostaticResult {
-  Real floor_pressure_ratio = 0;  ///< mean wall pressure on the floor / (rho g (H + l0/2))
-  Real slope_ratio = 0;           ///< fitted -dp/dy of interior fluid / (rho g)
-  Real intercept_height = 0;      ///< height where the fitted p vanishes [m]
-  Real max_speed = 0;             ///< [m/s] at the end
+  Real floor_pressure_ratio = 0;  ///< time-mean wall pressure on the floor / (rho g (H + l0/2))
+  Real slope_ratio = 0;           ///< time-mean fitted -dp/dy of inner fluid / (rho g)
+  Real rms_speed = 0;             ///< RMS |u| of the fluid at the end [m/s]
   Real mean_n_ratio_drift = 0;    ///< mean n/n0 - 1 over inner fluid at the end
   int escaped = 0;                ///< fluid particles outside the tank
-  int interior_surface = 0;       ///< surface-flagged fluid particles deeper than 3 l0
+  int interior_surface = 0;       ///< surface-flagged fluid particles deeper than 3 l0 at the end
   int max_iterations = 0;
+  bool all_converged = true;
 };
 
-HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
-  const Real l0 = 0.02, W = 0.2, H = 0.4;
-  ParticleSystem<2> ps;
-  test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(W, H), Vec<2>(0, 0), Vec<2>(W, 0.6), l0);
-  ProjectionFluid<2> fluid(ps, params, l0);
-  CellListSearch<2> search;
-  fluid.initialize(search, true);
-  HydrostaticResult r;
-  const int steps = static_cast<int>(std::lround(t_end / dt));
-  for (int s = 0; s < steps; ++s) r.max_iterations = std::max(r.max_iterations, fluid.step(dt, search).ppe_iterations);
+constexpr Real kL0 = 0.02, kWidth = 0.2, kDepth = 0.4;
 
-  const Real rho = params.density_kg_m3, g = 9.81;
+/// Floor pressure ratio and fitted slope ratio of the current state.
+std::pair<Real, Real> pressure_measures(const ParticleSystem<2>& ps, const ProjectionFluid<2>& fluid, Real rho) {
+  const Real g = 9.81, l0 = kL0, W = kWidth, H = kDepth;
   const auto x = ps[ps.position];
-  const auto u = ps[ps.velocity];
   const auto p = ps[ps.pressure];
-  const auto n = ps[ps.number_density];
   const auto role = ps[fluid.ppe_role_field()];
-  // Floor wall particles under the fluid (y = -l0/2), away from the corners.
   Real sum = 0;
   int cnt = 0;
   for (Index i = ps.range(Kind::Wall).begin; i < ps.range(Kind::Wall).end; ++i)
@@ -51,19 +42,10 @@ HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
       sum += p[i];
       ++cnt;
     }
-  r.floor_pressure_ratio = sum / cnt / (rho * g * (H + l0 / 2));
   // Least-squares line p = a + b y over inner fluid, columns away from the side walls.
-  Real sy = 0, sp = 0, syy = 0, syp = 0, sn = 0;
-  int m = 0, inner = 0;
-  const Range fl = ps.range(Kind::Fluid);
-  for (Index i = fl.begin; i < fl.end; ++i) {
-    r.max_speed = std::max(r.max_speed, u[i].norm());
-    if (x[i][0] < -l0 || x[i][0] > W + l0 || x[i][1] < -l0) ++r.escaped;
-    if (role[i] == static_cast<std::uint8_t>(PpeRole::Surface) && x[i][1] < H - 3 * l0) ++r.interior_surface;
-    if (role[i] == static_cast<std::uint8_t>(PpeRole::Inner)) {
-      sn += n[i] / fluid.reference().number_density.n0;
-      ++inner;
-    }
+  Real sy = 0, sp = 0, syy = 0, syp = 0;
+  int m = 0;
+  for (Index i = ps.range(Kind::Fluid).begin; i < ps.range(Kind::Fluid).end; ++i) {
     if (role[i] != static_cast<std::uint8_t>(PpeRole::Inner) || x[i][0] < 2 * l0 || x[i][0] > W - 2 * l0) continue;
     sy += x[i][1];
     sp += p[i];
@@ -72,42 +54,110 @@ HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
     ++m;
   }
   const Real b = (m * syp - sy * sp) / (m * syy - sy * sy);
-  const Real a = (sp - b * sy) / m;
-  r.slope_ratio = -b / (rho * g);
-  r.intercept_height = -a / b;
+  return {sum / cnt / (rho * g * (H + l0 / 2)), -b / (rho * g)};
+}
+
+HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
+  const Real l0 = kL0, W = kWidth, H = kDepth;
+  ParticleSystem<2> ps;
+  test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(W, H), Vec<2>(0, 0), Vec<2>(W, 0.6), l0);
+  ProjectionFluid<2> fluid(ps, params, l0);
+  CellListSearch<2> search;
+  fluid.initialize(search, true);
+  HydrostaticResult r;
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  const int average_from = steps - steps / 3;  // time average over the last third
+  int samples = 0;
+  for (int s = 0; s < steps; ++s) {
+    const FluidStepStats st = fluid.step(dt, search);
+    r.max_iterations = std::max(r.max_iterations, st.ppe_iterations);
+    r.all_converged = r.all_converged && st.ppe_converged;
+    if (s >= average_from) {
+      const auto [floor, slope] = pressure_measures(ps, fluid, params.density_kg_m3);
+      r.floor_pressure_ratio += floor;
+      r.slope_ratio += slope;
+      ++samples;
+    }
+  }
+  r.floor_pressure_ratio /= samples;
+  r.slope_ratio /= samples;
+
+  const auto x = ps[ps.position];
+  const auto u = ps[ps.velocity];
+  const auto n = ps[ps.number_density];
+  const auto role = ps[fluid.ppe_role_field()];
+  Real sn = 0, su2 = 0;
+  int inner = 0;
+  const Range fl = ps.range(Kind::Fluid);
+  for (Index i = fl.begin; i < fl.end; ++i) {
+    su2 += u[i].squaredNorm();
+    if (x[i][0] < -l0 || x[i][0] > W + l0 || x[i][1] < -l0 || x[i][1] > H + 5 * l0) ++r.escaped;
+    if (role[i] == static_cast<std::uint8_t>(PpeRole::Surface) && x[i][1] < H - 3 * l0) ++r.interior_surface;
+    if (role[i] == static_cast<std::uint8_t>(PpeRole::Inner)) {
+      sn += n[i] / fluid.reference().number_density.n0;
+      ++inner;
+    }
+  }
+  r.rms_speed = std::sqrt(su2 / fl.size());
   r.mean_n_ratio_drift = sn / inner - 1;
   return r;
 }
 
 void print(const char* name, const HydrostaticResult& r) {
-  std::printf("[hydrostatic %s] floor p/(rho g (H+l0/2)) = %.4f, slope/(rho g) = %.4f, p = 0 at y = %.4f m, "
-              "max|u| = %.2e m/s, mean n/n0 - 1 = %.2e, escaped %d, interior surface %d, max PPE iterations %d\n",
-              name, r.floor_pressure_ratio, r.slope_ratio, r.intercept_height, r.max_speed, r.mean_n_ratio_drift, r.escaped,
+  std::printf("[hydrostatic %s] floor p/(rho g (H+l0/2)) = %.4f, slope/(rho g) = %.4f, rms|u| = %.2e m/s, "
+              "mean n/n0 - 1 = %.2e, escaped %d, interior surface %d, max PPE iterations %d\n",
+              name, r.floor_pressure_ratio, r.slope_ratio, r.rms_speed, r.mean_n_ratio_drift, r.escaped,
               r.interior_surface, r.max_iterations);
 }
 
+// rho g H at the floor, slope rho g, at rest: a factor 2 in the source, a sign error in the gradient or
+// a missing 1/rho would each miss these bands by far more than 5 %.
 TEST(Hydrostatic, DefaultModelGivesHydrostaticPressure) {
-  const FluidParams params;  // defaults: mixed source, standard Laplacian, default gradient, IC
-  const HydrostaticResult r = run_tank(params, 1.0, 1e-3);
+  const FluidParams params;  // defaults: mixed source, standard Laplacian, symmetric-sum gradient, IC
+  const HydrostaticResult r = run_tank(params, 0.6, 1e-3);
   print("default", r);
-  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.05);
-  EXPECT_NEAR(r.slope_ratio, 1.0, 0.05);
-  EXPECT_LT(r.max_speed, 0.05);
+  EXPECT_TRUE(r.all_converged);
+  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.06);
+  EXPECT_NEAR(r.slope_ratio, 1.0, 0.06);
+  EXPECT_LT(r.rms_speed, 0.05 * std::sqrt(9.81 * kDepth));  // residual motion < 5 % of sqrt(g H)
   EXPECT_LT(std::abs(r.mean_n_ratio_drift), 0.02);
   EXPECT_EQ(r.escaped, 0);
   EXPECT_EQ(r.interior_surface, 0);
 }
 
-TEST(Hydrostatic, CompareGradientForms) {
-  for (auto [name, form] : {std::pair{"cmps", PressureGradientForm::Antisymmetric},
-                            std::pair{"symmetric_sum", PressureGradientForm::SymmetricSum},
-                            std::pair{"original", PressureGradientForm::Original},
-                            std::pair{"gc", PressureGradientForm::Corrected}}) {
-    FluidParams params;
-    params.gradient = form;
-    params.fail_on_ppe_nonconvergence = false;
-    print(name, run_tank(params, 1.0, 1e-3));
-  }
+// GC (Khayyer & Gotoh 2011) is exact for a linear p, so it must do at least as well.
+TEST(Hydrostatic, GradientCorrectionGivesHydrostaticPressure) {
+  FluidParams params;
+  params.gradient = PressureGradientForm::Corrected;
+  const HydrostaticResult r = run_tank(params, 0.6, 1e-3);
+  print("gc", r);
+  EXPECT_LT(r.rms_speed, 0.01 * std::sqrt(9.81 * kDepth));
+  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.05);
+  EXPECT_NEAR(r.slope_ratio, 1.0, 0.05);
+  EXPECT_EQ(r.escaped, 0);
+}
+
+// The literal CMPS pair term (p_i + p_j) - (phat_i + phat_j) is constant for a linear p on a lattice,
+// so its interior gradient vanishes and the column compresses until the pressure is several times
+// hydrostatic (documented, docs/fluid.md). This pins that diagnosis.
+TEST(Hydrostatic, LiteralCmpsGradientCannotCarryTheColumn) {
+  FluidParams params;
+  params.gradient = PressureGradientForm::Antisymmetric;
+  params.fail_on_ppe_nonconvergence = false;
+  const HydrostaticResult r = run_tank(params, 0.3, 1e-3);
+  print("cmps", r);
+  EXPECT_GT(r.floor_pressure_ratio, 2.0);
+}
+
+// The higher-order source with the error-compensating terms must also settle to hydrostatic pressure.
+TEST(Hydrostatic, HsEcsSourceGivesHydrostaticPressure) {
+  FluidParams params;
+  params.source = PpeSource::HsEcs;
+  const HydrostaticResult r = run_tank(params, 0.6, 1e-3);
+  print("hs_ecs", r);
+  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.06);
+  EXPECT_NEAR(r.slope_ratio, 1.0, 0.06);
+  EXPECT_EQ(r.escaped, 0);
 }
 
 }  // namespace

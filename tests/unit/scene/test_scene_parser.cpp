@@ -271,7 +271,7 @@ TEST(SceneParser, ResolvedTomlRoundTrips) {
   EXPECT_NE(m.resolved_toml.find("courant_number = 0.2\n"), std::string::npos);
   EXPECT_NE(m.resolved_toml.find("checkpoints_kept = 3\n"), std::string::npos);
   EXPECT_NE(m.resolved_toml.find("velocity_m_s = [0.0, 0.0]\n"), std::string::npos);
-  EXPECT_NE(m.resolved_toml.find("kinematic_viscosity_m2_s = 1e-06\n"), std::string::npos);
+  EXPECT_NE(m.resolved_toml.find("kinematic_viscosity_m2_s = 1e-6\n"), std::string::npos);
   // Keys that do not apply (tank keys for a box, material for fluid) are not written.
   EXPECT_EQ(m.resolved_toml.find("wall_layers"), std::string::npos);
   EXPECT_EQ(m.resolved_toml.find("material"), std::string::npos);

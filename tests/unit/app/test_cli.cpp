@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+// The mpsfsi command line, run as a real child process: exit codes, messages, output files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout + stderr
+};
+
+Result run_cli(const std::string& args) {
+  const std::string cmd = std::string(MPSFSI_BINARY_PATH) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) r.output += buf;
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("mpsfsi_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const char* kTinyScene = R"(
+[simulation]
+name = "tiny"
+dimension = 2
+particle_spacing_m = 0.01
+end_time_s = 0.01
+gravity_m_s2 = [0.0, -9.81]
+
+[domain]
+min_m = [-0.05, -0.05]
+max_m = [0.15, 0.2]
+
+[time_step]
+max_dt_s = 1e-3
+
+[[body]]
+name = "tank"
+kind = "wall"
+shape = "tank"
+min_m = [0.0, 0.0]
+max_m = [0.1, 0.1]
+
+[[probe]]
+name = "p_bottom"
+quantity = "pressure"
+position_m = [0.05, 0.0]
+
+[output]
+interval_s = 0.005
+)";
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(Cli, VersionAndHelpExitZero) {
+  const Result v = run_cli("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("mpsfsi "), std::string::npos);
+  const Result h = run_cli("--help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.output.find("run"), std::string::npos);
+  EXPECT_NE(h.output.find("check"), std::string::npos);
+}
+
+TEST(Cli, UnknownOptionIsBadInput) {
+  EXPECT_EQ(run_cli("run --no-such-flag x.toml").code, 2);
+  EXPECT_EQ(run_cli("").code, 2);
+}
+
+TEST(Cli, CheckAcceptsTheExamples) {
+  for (const char* ex : {"dam_break", "hydrostatic_tank"}) {
+    const Result r = run_cli(std::string("check ") + MPSFSI_SOURCE_DIR + "/examples/" + ex + "/scene.toml");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("fluid"), std::string::npos) << r.output;
+  }
+}
+
+// Bad input: exit code 2, the message names the file and the key, and nothing is written.
+TEST(Cli, BadSceneExitsTwoAndWritesNothing) {
+  const fs::path dir = fresh_dir("bad");
+  const fs::path scene = dir / "bad.toml";
+  std::string text = kTinyScene;
+  text.replace(text.find("particle_spacing_m = 0.01"), 25, "particle_spacing_m = -0.01");
+  std::ofstream(scene) << text;
+  const fs::path out = dir / "out";
+  const Result r = run_cli("run " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.toml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle_spacing_m"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const Result missing = run_cli("check " + (dir / "absent.toml").string());
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  const Result bad_set = run_cli("run " + scene.string() + " --set simulation.no_such_key=1 --out " + out.string());
+  EXPECT_EQ(bad_set.code, 2) << bad_set.output;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+// A run writes the documented files, and --set reaches the scene.
+TEST(Cli, RunWritesEveryOutputFile) {
+  const fs::path dir = fresh_dir("run");
+  const fs::path scene = dir / "tiny.toml";
+  std::ofstream(scene) << kTinyScene;
+  const fs::path out = dir / "out";
+  const Result r = run_cli("run " + scene.string() + " --quiet --threads 1 --out " + out.string() +
+                           " --set simulation.end_time_s=0.02");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "particles.pvd"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_000000.vtu"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_000004.vtu"));  // t = 0, 0.005, ..., 0.02
+  EXPECT_TRUE(fs::exists(out / "probes.csv"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::is_empty(out / "checkpoints"));
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"physical_time_s\": 0.02"), std::string::npos) << summary;
+  const std::string probes = read_file(out / "probes.csv");
+  EXPECT_EQ(probes.rfind("# units: s,Pa\ntime_s,p_bottom\n", 0), 0u) << probes;
+  fs::remove_all(dir);
+}
