@@ -82,6 +82,7 @@ inline PpePreconditioner parse_ppe_preconditioner(std::string_view s) {
 }
 
 struct FluidParams {
+  friend bool operator==(const FluidParams&, const FluidParams&) = default;
   // ---- material -----------------------------------------------------------------------------------
   Real density_kg_m3 = 1000;                ///< rho
   Real kinematic_viscosity_m2_s = 1e-6;     ///< nu; 0 switches the viscous term off

@@ -22,12 +22,15 @@ class OutputSchedule {
 
   [[nodiscard]] bool finished(Real t) const { return t >= end_ - eps(); }
 
-  /// Shorten dt so that the step ends exactly on the next output time (or the end time); a step that
-  /// would leave a sliver shorter than dt/100 before it is stretched to land on it instead.
+  /// Shorten dt so that a step ends exactly on the next output time (or the end time). When less
+  /// than two steps remain, the remainder is split into two equal steps, so no sliver step (much
+  /// shorter than dt) is ever taken.
   [[nodiscard]] Real clip(Real t, Real dt) const {
     const Real target = std::min(next_, end_);
     const Real remaining = target - t;
-    if (remaining <= dt * 1.01) return remaining > 0 ? remaining : dt;
+    if (remaining <= 0) return dt;
+    if (remaining <= dt * (1 + 1e-12)) return remaining;
+    if (remaining < 2 * dt) return 0.5 * remaining;
     return dt;
   }
 

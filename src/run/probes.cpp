@@ -4,6 +4,7 @@
 #include "core/parallel.hpp"
 #include "run/build_particles.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -27,6 +28,7 @@ std::vector<ProbeTable::Column> ProbeSampler<Dim>::columns() const {
       case ProbeSpec::Quantity::Velocity:
         for (int d = 0; d < Dim; ++d) cols.push_back({p.spec.name + axis[d], "m/s"});
         break;
+      case ProbeSpec::Quantity::FrontX: cols.push_back({p.spec.name, "m"}); break;
       default:
         throw std::invalid_argument("probe '" + p.spec.name + "': this quantity needs the solid model, not available yet");
     }
@@ -61,6 +63,16 @@ std::vector<Real> ProbeSampler<Dim>::sample(const ParticleSystem<Dim>& ps) const
                                                   [&](Index i) -> Vec<Dim> { return near(i) ? u[i] : Vec<Dim>::Zero(); });
         const Real count = reduce_sum<Real>(fluid.begin, fluid.end, 0.0, [&](Index i) { return near(i) ? 1.0 : 0.0; });
         for (int d = 0; d < Dim; ++d) out.push_back(count > 0 ? sum[d] / count : 0.0);
+        break;
+      }
+      case ProbeSpec::Quantity::FrontX: {
+        // Surge front: the largest x among fluid particles in the height band |y - y_probe| < radius.
+        const int up = Dim - 1;
+        const Real lowest = -std::numeric_limits<Real>::infinity();
+        const Real front = reduce_max(fluid.begin, fluid.end, [&](Index i) {
+          return std::abs(x[i][up] - pr.position[up]) < pr.radius ? x[i][0] : lowest;
+        });
+        out.push_back(std::isfinite(front) ? front : 0.0);
         break;
       }
       default: break;

@@ -3,6 +3,7 @@
 //   pressure: mean pressure of fluid and wall particles within radius_m of the probe point (sensors
 //             average over an area; radius 0 means 1.5 l0) [Pa]
 //   velocity: mean fluid velocity there, one column per component (NAME_x, NAME_y[, NAME_z]) [m/s]
+//   front_x:  largest x of fluid particles whose height is within radius_m of the probe's [m]
 #pragma once
 
 #include "core/particles.hpp"

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "run/simulation.hpp"
 
+#include "core/cell_list_search.hpp"
 #include "core/numerical_failure.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "fluid/projection_fluid.hpp"
 #include "io/checkpoint.hpp"
 #include "io/json_writer.hpp"
 #include "io/probe_writer.hpp"
@@ -17,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace mpsfsi {
@@ -41,6 +44,18 @@ class Simulation {
         checkpoint_schedule_(scene.end_time_s, scene.output.checkpoint_interval_s) {
     build_particles<Dim>(scene_, particles_);
     probes_ = ProbeSampler<Dim>(scene_);
+    (void)probes_.columns();  // rejects probe quantities the scene's models cannot provide, before any output
+    if (scene_.fluid) {
+      // Models exist only when the scene declares them: no [fluid] table, no fluid step.
+      FluidParams params = *scene_.fluid;
+      params.gravity_m_s2 = scene_.gravity_m_s2;
+      params.weight = parse_weight_function(scene_.mps.weight);
+      params.re_number_density_l0 = scene_.mps.re_number_density_l0;
+      params.re_gradient_l0 = scene_.mps.re_gradient_l0;
+      params.re_laplacian_l0 = scene_.mps.re_laplacian_l0;
+      fluid_ = std::make_unique<ProjectionFluid<Dim>>(particles_, params, scene_.particle_spacing_m);
+      fluid_->initialize(search_, scene_.fluid->hydrostatic_initial_pressure);
+    }
   }
 
   void run() {
@@ -79,6 +94,13 @@ class Simulation {
   /// that output times are hit exactly.
   Real choose_dt() const {
     Real dt = scene_.time_step.max_dt_s;
+    if (fluid_) {
+      FluidTimeStepLimits limits;
+      limits.courant_number = scene_.time_step.courant_number;
+      limits.acceleration_factor = scene_.time_step.acceleration_factor;
+      limits.max_dt_s = scene_.time_step.max_dt_s;
+      dt = std::min(dt, fluid_->stable_dt(limits));
+    }
     return schedule_.clip(time_s_, dt);
   }
 
@@ -86,6 +108,7 @@ class Simulation {
   void advance(Real dt) {
     // Scenes without a fluid or solid model only advance time: no physics is run that the scene
     // does not declare.
+    if (fluid_) record(fluid_->step(dt, search_));
     time_s_ = schedule_.advance(time_s_, dt);
     ++step_;
     stats_.record_step(dt);
@@ -113,6 +136,27 @@ class Simulation {
     std::ostringstream lim;
     lim << "domain " << format_position<Dim>(lo) << " to " << format_position<Dim>(hi);
     throw NumericalFailure(site, "particle left the domain", lim.str());
+  }
+
+  /// Solver statistics of one fluid step into summary.json figures, the profile and the progress line.
+  void record(const FluidStepStats& f) {
+    stats_.record("ppe_iterations", f.ppe_iterations);
+    stats_.record("ppe_relative_residual", f.ppe_relative_residual);
+    stats_.record("ppe_unknowns", f.ppe_unknowns);
+    stats_.record("surface_particles", f.surface_count);
+    stats_.record("isolated_particles", f.isolated_count);
+    stats_.record("collisions", f.collision_count);
+    stats_.record("min_number_density_ratio", f.min_number_density_ratio);
+    stats_.record("max_number_density_ratio", f.max_number_density_ratio);
+    stats_.record("max_speed_m_s", f.max_speed_m_s);
+    stats_.add_time("neighbor_search", f.timings.neighbor_search_s);
+    stats_.add_time("ppe_assembly", f.timings.ppe_assembly_s);
+    stats_.add_time("ppe_solve", f.timings.ppe_solve_s);
+    stats_.add_time("fluid_other", f.timings.other_s);
+    char line[160];
+    std::snprintf(line, sizeof line, "PPE %d it, res %.1e  |u|max %.3g m/s  n/n0 %.3f-%.3f", f.ppe_iterations,
+                  f.ppe_relative_residual, f.max_speed_m_s, f.min_number_density_ratio, f.max_number_density_ratio);
+    stats_.set_solver_line(line);
   }
 
   void sample_probes() {
@@ -144,6 +188,7 @@ class Simulation {
     s.set("steps", step_);
     s.set("physical_time_s", time_s_);
     s.set("end_time_s", scene_.end_time_s);
+    s.set("particle_spacing_m", scene_.particle_spacing_m);
     if (wall_s > 0) s.set("wall_time_s", wall_s);
     s.set("threads", thread_count());
     write_json_atomically(options_.out_dir / "summary.json", s);
@@ -167,6 +212,8 @@ class Simulation {
   const Scene& scene_;
   RunOptions options_;
   ParticleSystem<Dim> particles_;
+  CellListSearch<Dim> search_;
+  std::unique_ptr<ProjectionFluid<Dim>> fluid_;
   OutputSchedule schedule_;
   OutputSchedule probe_schedule_;
   OutputSchedule checkpoint_schedule_;

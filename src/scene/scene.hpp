@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "fluid/fluid_params.hpp"
 
 #include <array>
 #include <optional>
@@ -51,11 +52,11 @@ struct BodySpec {
 };
 
 struct ProbeSpec {
-  enum class Quantity { Pressure, Velocity, Displacement, Force };
+  enum class Quantity { Pressure, Velocity, Displacement, Force, FrontX };
   std::string name;        ///< column name in probes.csv
   Quantity quantity = Quantity::Pressure;
   Point position_m{};      ///< probe point
-  Real radius_m = 0;       ///< averaging radius (0: one particle lattice spacing)
+  Real radius_m = 0;       ///< averaging radius (0: 1.5 particle spacings)
   int source_line = 0;
 
   friend bool operator==(const ProbeSpec&, const ProbeSpec&) = default;
@@ -90,11 +91,11 @@ struct MpsSpec {
   friend bool operator==(const MpsSpec&, const MpsSpec&) = default;
 };
 
-/// Fluid model (present only when the scene has a [fluid] table).
-struct FluidSpec {
-  Real density_kg_m3 = 1000;
-  Real kinematic_viscosity_m2_s = 1e-6;
-
+/// Fluid model (present only when the scene has a [fluid] table): the projection MPS parameters
+/// (src/fluid/fluid_params.hpp). Gravity and the kernel come from [simulation] and [mps]; the run
+/// driver copies them in.
+struct FluidSpec : FluidParams {
+  bool hydrostatic_initial_pressure = true;  ///< start from p = rho g depth (warm start of the first PPE)
   friend bool operator==(const FluidSpec&, const FluidSpec&) = default;
 };
 

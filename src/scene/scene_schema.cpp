@@ -78,12 +78,60 @@ TableSchema<MpsSpec> mps_keys() {
 // Fluid developers: add [fluid] keys here, one line each (and the field in FluidSpec).
 TableSchema<FluidSpec> fluid_keys() {
   using S = FluidSpec;
-  return {"fluid", "Fluid model. The table's presence switches the fluid step on; without it there is none.",
+  return {"fluid", "Fluid model (projection MPS, docs/fluid.md). The table's presence switches the fluid step on; without it there is none.",
           {
               number<S>("density_kg_m3", &S::density_kg_m3, "kg/m^3", bounds::gt(0),
                         "Reference density rho0 of the fluid."),
               number<S>("kinematic_viscosity_m2_s", &S::kinematic_viscosity_m2_s, "m^2/s", bounds::ge(0),
-                        "Kinematic viscosity nu (water at 20 C: 1e-6)."),
+                        "Kinematic viscosity nu (water at 20 C: 1e-6); 0 switches the viscous term off."),
+              boolean<S>("hydrostatic_initial_pressure", &S::hydrostatic_initial_pressure,
+                         "Start from the hydrostatic pressure (warm start of the first pressure solve)."),
+              choice<S>("laplacian", &S::laplacian,
+                        {{"standard", LaplacianForm::Standard}, {"hl", LaplacianForm::HigherOrder}},
+                        "PPE Laplacian: standard (Koshizuka & Oka 1996) or hl (Khayyer & Gotoh 2010)."),
+              choice<S>("source", &S::source, {{"mixed", PpeSource::Mixed}, {"hs_ecs", PpeSource::HsEcs}},
+                        "PPE source: mixed (Tanaka & Masunaga 2010) or hs_ecs (Khayyer & Gotoh 2009/2011)."),
+              number<S>("mixed_source_gamma", &S::mixed_source_gamma, "", bounds::ge_le(0, 1),
+                        "gamma: weight of the number-density part of the mixed source."),
+              number<S>("compressibility_1_pa", &S::compressibility_1_pa, "1/Pa", bounds::ge(0),
+                        "alpha_c: quasi-compressibility diagonal -alpha_c rho/dt^2 of the PPE."),
+              number<S>("ppe_relative_tolerance", &S::ppe_relative_tolerance, "", bounds::gt_lt(0, 1),
+                        "PPE convergence: relative residual |b - A p| / |b|."),
+              integer<S>("ppe_max_iterations", &S::ppe_max_iterations, bounds::ge(1),
+                         "Safety limit of CG iterations; reaching it is a non-convergence (exit code 3)."),
+              choice<S>("preconditioner", &S::preconditioner,
+                        {{"jacobi", PpePreconditioner::Jacobi}, {"ic", PpePreconditioner::IncompleteCholesky}},
+                        "PPE preconditioner: jacobi or ic (incomplete Cholesky)."),
+              boolean<S>("clamp_negative_pressure", &S::clamp_negative_pressure,
+                         "Set negative pressures to 0 after the solve."),
+              number<S>("surface_number_density_ratio", &S::surface_number_density_ratio, "", bounds::gt_le(0, 1),
+                        "beta: free-surface candidate when n* < beta n0."),
+              choice<S>("surface_confirmation", &S::surface_confirmation,
+                        {{"neighbor_count", SurfaceConfirmation::NeighborCount},
+                         {"npcd", SurfaceConfirmation::CentroidDeviation},
+                         {"none", SurfaceConfirmation::None}},
+                        "Second surface test: neighbour count (Lee et al. 2011), npcd, or none."),
+              number<S>("surface_neighbor_ratio", &S::surface_neighbor_ratio, "", bounds::gt_le(0, 1),
+                        "Surface confirmed when N_i < ratio N0."),
+              number<S>("surface_centroid_deviation_l0", &S::surface_centroid_deviation_l0, "", bounds::gt(0),
+                        "NPCD: surface confirmed when the neighbour centroid deviates by more than this times l0."),
+              integer<S>("isolated_neighbor_count", &S::isolated_neighbor_count, bounds::ge(0),
+                         "Fluid particles with fewer neighbours are isolated: no PPE row, ballistic motion."),
+              boolean<S>("collision", &S::collision, "Pairwise collision model (Lee et al. 2011)."),
+              number<S>("collision_distance_l0", &S::collision_distance_l0, "", bounds::gt_lt(0, 1),
+                        "Pairs closer than this times l0 that approach each other collide."),
+              number<S>("collision_coefficient", &S::collision_coefficient, "", bounds::ge_le(0, 1),
+                        "Fraction of the normal approach velocity a colliding pair loses."),
+              boolean<S>("collision_with_boundaries", &S::collision_with_boundaries,
+                         "Fluid particles also collide with wall, dummy and solid particles."),
+              choice<S>("pressure_gradient", &S::gradient,
+                        {{"cmps", PressureGradientForm::Antisymmetric},
+                         {"symmetric_sum", PressureGradientForm::SymmetricSum},
+                         {"original", PressureGradientForm::Original},
+                         {"gc", PressureGradientForm::Corrected}},
+                        "Corrector pressure gradient: symmetric_sum (p_i + p_j, momentum-conserving), gc, original, cmps."),
+              number<S>("gc_min_rcond", &S::gc_min_rcond, "", bounds::gt_lt(0, 1),
+                        "GC falls back to the plain gradient where the corrective matrix is worse conditioned."),
           }};
 }
 
@@ -166,12 +214,15 @@ TableSchema<ProbeSpec> probe_keys() {
               text<S>("name", &S::name, "Unique column name in probes.csv.").require(),
               choice<S>("quantity", &S::quantity,
                         {{"pressure", Q::Pressure}, {"velocity", Q::Velocity}, {"displacement", Q::Displacement},
-                         {"force", Q::Force}},
-                        "Sampled quantity.")
+                         {"force", Q::Force}, {"front_x", Q::FrontX}},
+                        "Sampled quantity: pressure [Pa] (mean over fluid and wall particles within radius_m), "
+                        "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
+                        "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
+                        "a surge front), displacement and force (solid bodies).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
-                        "Averaging radius; 0 means one particle spacing l0."),
+                        "Averaging radius (front_x: half-height of the band); 0 means 1.5 l0."),
           }};
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/geometry.hpp"
+#include "core/parallel.hpp"
 #include "core/particles.hpp"
 #include "core/types.hpp"
 
@@ -11,6 +12,21 @@
 #include <vector>
 
 namespace mpsfsi::test {
+
+/// Sets the OpenMP thread count for the lifetime of the guard. The long-running small scenes (a few
+/// hundred particles, hundreds of steps, ~25 parallel loops per step) use one thread: threading
+/// does not help there, and on an oversubscribed machine every parallel region can cost
+/// milliseconds, which made these tests 50x slower.
+class ScopedThreadCount {
+ public:
+  explicit ScopedThreadCount(int n) : previous_(thread_count()) { set_thread_count(n); }
+  ~ScopedThreadCount() { set_thread_count(previous_); }
+  ScopedThreadCount(const ScopedThreadCount&) = delete;
+  ScopedThreadCount& operator=(const ScopedThreadCount&) = delete;
+
+ private:
+  int previous_;
+};
 
 /// Fluid in [fluid_min, fluid_max) inside a tank whose inner box is [tank_min, tank_max], with
 /// 1 wall layer and 2 dummy layers (open top). Kinds sorted.

@@ -58,6 +58,7 @@ std::pair<Real, Real> pressure_measures(const ParticleSystem<2>& ps, const Proje
 }
 
 HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
+  const test::ScopedThreadCount one_thread(1);
   const Real l0 = kL0, W = kWidth, H = kDepth;
   ParticleSystem<2> ps;
   test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(W, H), Vec<2>(0, 0), Vec<2>(W, 0.6), l0);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace mpsfsi {
@@ -26,7 +27,8 @@ Vec<Dim> total_momentum(const ParticleSystem<Dim>& ps, Real m) {
 }
 
 template <int Dim>
-void check_momentum(PressureGradientForm form, int cells, int steps) {
+void check_momentum(PressureGradientForm form, int cells, int steps, int threads = 1) {
+  const test::ScopedThreadCount thread_guard(threads > 0 ? threads : thread_count());
   const Real l0 = 0.01;
   ParticleSystem<Dim> ps;
   test::build_block_scene<Dim>(ps, Vec<Dim>::Zero(), Vec<Dim>::Constant(cells * l0), l0);
@@ -53,6 +55,8 @@ void check_momentum(PressureGradientForm form, int cells, int steps) {
     for (const Real p : ps[ps.pressure]) max_pressure = std::max(max_pressure, p);
   }
   const Vec<Dim> p1 = total_momentum(ps, m);
+  std::printf("[momentum %dD] |P(t) - P(0)| / sum m|u| = %.2e after %d steps (%u collisions, max p %.1f Pa)\n", Dim,
+              (p1 - p0).norm() / scale, steps, collisions, max_pressure);
   EXPECT_GT(collisions, 0u) << "the collision model never acted: the test would be vacuous";
   EXPECT_GT(max_pressure, 0.0) << "no pressure: the gradient term would be untested";
   EXPECT_LT((p1 - p0).norm(), 1e-13 * scale) << "momentum change " << (p1 - p0).transpose() << " for sum m|u| = " << scale;
@@ -61,6 +65,8 @@ void check_momentum(PressureGradientForm form, int cells, int steps) {
 TEST(Momentum, ConservedToRoundOffWithSymmetricSumGradient2D) { check_momentum<2>(PressureGradientForm::SymmetricSum, 16, 40); }
 TEST(Momentum, ConservedToRoundOffWithCmpsGradient2D) { check_momentum<2>(PressureGradientForm::Antisymmetric, 16, 40); }
 TEST(Momentum, ConservedToRoundOffWithSymmetricSumGradient3D) { check_momentum<3>(PressureGradientForm::SymmetricSum, 6, 15); }
+// Same with the default thread count (fewer steps: parallel regions are slow on a loaded machine).
+TEST(Momentum, ConservedToRoundOffMultiThreaded2D) { check_momentum<2>(PressureGradientForm::SymmetricSum, 16, 10, 0); }
 
 // The GC gradient is not antisymmetric (method.md §1.2): momentum is then only approximate. Pins
 // the documented trade-off so that a change to GC that accidentally made it antisymmetric (or a test
@@ -75,6 +81,7 @@ TEST(Momentum, GradientCorrectionIsNotExactlyConservative) {
   FluidParams params;
   params.gravity_m_s2 = {0, 0, 0};
   params.gradient = PressureGradientForm::Corrected;
+  const test::ScopedThreadCount one_thread(1);
   ProjectionFluid<2> fluid(ps, params, l0);
   CellListSearch<2> search;
   fluid.initialize(search);

@@ -20,6 +20,7 @@ namespace mpsfsi {
 namespace {
 
 TEST(Symmetry, CentredColumnStaysMirrorSymmetric) {
+  const test::ScopedThreadCount one_thread(1);  // a fixed thread count (see fluid_scenes.hpp)
   const Real l0 = 0.02;
   ParticleSystem<2> ps;
   test::build_tank_scene<2>(ps, Vec<2>(-0.1, 0), Vec<2>(0.1, 0.3), Vec<2>(-0.3, 0), Vec<2>(0.3, 0.5), l0);

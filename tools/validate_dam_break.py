@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Dam break (Koshizuka & Oka 1996 geometry): surge-front position against the experiments.
+
+Runs examples/dam_break/scene.toml (or uses --existing DIR), reads the `front_x` probe, and compares
+Z = x/L against T = t sqrt(2 g / L), L = 0.146 m, with the Koshizuka & Oka (1996) experiment and
+Martin & Moyce (1952, n^2 = 2, both column sizes) from ../shared/data/dam_break_2d/.
+
+Error metrics (T <= 3, the range of the issue's pass criterion):
+  rms_ko       RMS of Z_sim - Z_exp at the Koshizuka-Oka experimental points
+  max_outside  the largest distance by which Z_sim leaves the band spanned by the three
+               experimental curves (0 = inside the data spread everywhere)
+Prints a one-line table row and writes dam_break_front.png in the output directory.
+Exit code 0 when max_outside <= --tolerance, 1 otherwise.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpsfsi_tools as mt  # noqa: E402
+
+L = 0.146
+G = 9.81
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--binary", default=mt.DEFAULT_BINARY)
+    ap.add_argument("--scene", default=os.path.join(mt.ROOT, "examples", "dam_break", "scene.toml"))
+    ap.add_argument("--out", default=os.path.join(mt.ROOT, "out", "validation", "dam_break"))
+    ap.add_argument("--set", action="append", default=[], help="scene override, e.g. simulation.particle_spacing_m=0.008")
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--existing", action="store_true", help="do not run; analyse the results already in --out")
+    ap.add_argument("--t-max", type=float, default=3.0, help="largest T = t sqrt(2g/L) compared")
+    ap.add_argument("--tolerance", type=float, default=0.1, help="allowed distance outside the data band (in Z)")
+    ap.add_argument("--no-plot", action="store_true")
+    args = ap.parse_args()
+
+    wall = None
+    if not args.existing:
+        end = args.t_max / (2 * G / L) ** 0.5 + 0.01
+        code, wall = mt.run_scene(args.binary, args.scene, args.out, [f"simulation.end_time_s={end:.4f}"] + args.set,
+                                  args.threads)
+        if code != 0:
+            mt.fail(f"mpsfsi exited with {code}")
+    probes = mt.read_probes(args.out)
+    summary = mt.read_summary(args.out)
+    if "front_x" not in probes:
+        mt.fail("the scene has no probe named front_x")
+    T = [t * (2 * G / L) ** 0.5 for t in probes["time_s"]]
+    # The probe gives the outermost particle centre; the water surface lies half a spacing beyond.
+    half = 0.5 * summary["particle_spacing_m"]
+    Z = [(x + half) / L for x in probes["front_x"]]
+
+    data_dir = os.path.join(mt.SHARED, "data", "dam_break_2d")
+    refs = {
+        "Koshizuka & Oka 1996 experiment": mt.read_reference(os.path.join(data_dir, "front_koshizuka_oka1996_experiment.csv")),
+        "Martin & Moyce 1952, a = 2.25 in": mt.read_reference(os.path.join(data_dir, "front_martin_moyce1952_n2_2_a2.25in.csv")),
+        "Martin & Moyce 1952, a = 1.125 in": mt.read_reference(os.path.join(data_dir, "front_martin_moyce1952_n2_2_a1.125in.csv")),
+    }
+    ko_T, ko_Z = refs["Koshizuka & Oka 1996 experiment"]
+    sq = [(mt.interp(t, T, Z) - z) ** 2 for t, z in zip(ko_T, ko_Z) if t <= args.t_max and mt.interp(t, T, Z) is not None]
+    rms_ko = (sum(sq) / len(sq)) ** 0.5 if sq else float("nan")
+
+    max_outside = 0.0
+    n_checked = 0
+    for t, z in zip(T, Z):
+        if t > args.t_max:
+            continue
+        vals = [v for v in (mt.interp(t, *r) for r in refs.values()) if v is not None]
+        if len(vals) < 2:
+            continue  # the band needs at least two curves (Martin & Moyce starts at T = 0.83)
+        n_checked += 1
+        lo, hi = min(vals), max(vals)
+        max_outside = max(max_outside, lo - z, z - hi, 0.0)
+
+    print("case,particles_fluid,steps,wall_time_s,rms_Z_vs_KO,max_outside_band_Z,points_in_band_check")
+    print(f"dam_break_front,{summary['particles']['fluid']},{summary['steps']},"
+          f"{summary.get('wall_time_s', wall or 0):.1f},{rms_ko:.4f},{max_outside:.4f},{n_checked}")
+
+    if not args.no_plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        for (name, (rt, rz)), m in zip(refs.items(), "osd"):
+            ax.plot(rt, rz, m, mfc="none", label=name)
+        ax.plot(T, Z, "-", color="k", label=f"mpsfsi ({summary['particles']['fluid']} fluid particles)")
+        ax.set_xlim(0, max(args.t_max + 0.5, 3.5))
+        ax.set_ylim(0.9, 4.2)
+        ax.set_xlabel("T = t sqrt(2g/L)")
+        ax.set_ylabel("Z = x_front / L")
+        ax.set_title(f"Dam break front: RMS vs KO exp. {rms_ko:.3f}, max outside band {max_outside:.3f}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        png = os.path.join(args.out, "dam_break_front.png")
+        fig.tight_layout()
+        fig.savefig(png, dpi=120)
+        print(f"plot: {png}")
+    return 0 if max_outside <= args.tolerance else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
