@@ -35,11 +35,15 @@ inline void set_thread_count(int n) {
 #endif
 }
 
+/// Loops shorter than this run on the calling thread: starting a parallel region costs more than
+/// the work, and far more when the cores are oversubscribed (threads spin at the barrier).
+inline constexpr std::int64_t kMinParallelLoop = 512;
+
 /// Run fn(i) for every i in [begin, end) in parallel. fn must write only entry i.
 template <class Fn>
 void for_each_index(Index begin, Index end, Fn&& fn) {
   const std::int64_t b = begin, e = end;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (e - b >= kMinParallelLoop)
   for (std::int64_t i = b; i < e; ++i) fn(static_cast<Index>(i));
 }
 
@@ -52,7 +56,7 @@ void for_each_index(Range r, Fn&& fn) {
 template <class T, class Fn>
 T reduce_sum(Index begin, Index end, T zero, Fn&& fn) {
   const std::int64_t b = begin, e = end;
-  const int nt = thread_count();
+  const int nt = e - b >= kMinParallelLoop ? thread_count() : 1;
   std::vector<T> partial(static_cast<std::size_t>(nt), zero);
 #pragma omp parallel num_threads(nt)
   {
@@ -76,7 +80,7 @@ template <class Fn>
 Real reduce_max(Index begin, Index end, Fn&& fn, Real lowest = -std::numeric_limits<Real>::infinity()) {
   const std::int64_t b = begin, e = end;
   Real result = lowest;
-#pragma omp parallel for schedule(static) reduction(max : result)
+#pragma omp parallel for schedule(static) reduction(max : result) if (e - b >= kMinParallelLoop)
   for (std::int64_t i = b; i < e; ++i) result = std::max(result, static_cast<Real>(fn(static_cast<Index>(i))));
   return result;
 }
