@@ -6,6 +6,7 @@
 // every operator that divides by r (they carry no direction).
 #include "core/mps_operators.hpp"
 
+#include "core/pair_loop.hpp"
 #include "core/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -155,11 +156,7 @@ void gradient(std::span<const Vec<Dim>> x, const NeighborList& nl, const Weight&
   const Real scale = Dim / n0;
   for_each_index(targets, [&](Index i) {
     Vec<Dim> g = Vec<Dim>::Zero();
-    for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
-      const Real r2 = rij.squaredNorm();
-      const Real r = std::sqrt(r2);
-      if (r >= w.re || r2 == 0) continue;
+    for_each_pair_within<Dim>(x, nl, i, w.re, [&](Index j, const Vec<Dim>& rij, Real r, Real r2) {
       Real s = 0;
       switch (form) {
         case GradientForm::Difference: s = phi[j] - phi[i]; break;
@@ -167,7 +164,7 @@ void gradient(std::span<const Vec<Dim>> x, const NeighborList& nl, const Weight&
         case GradientForm::Antisymmetric: s = (phi[i] + phi[j]) - (phihat[i] + phihat[j]); break;
       }
       g += (s * w.value(r) / r2) * rij;
-    }
+    });
     out[i] = scale * g;
   });
 }
@@ -182,13 +179,9 @@ void corrective_matrix(std::span<const Vec<Dim>> x, const NeighborList& nl, cons
   check_sizes<Dim>("corrective_matrix", x, nl, targets, std::min(C.size(), ok.size()));
   for_each_index(targets, [&](Index i) {
     Mat<Dim> M = Mat<Dim>::Zero();
-    for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
-      const Real r2 = rij.squaredNorm();
-      const Real r = std::sqrt(r2);
-      if (r >= w.re || r2 == 0) continue;
+    for_each_pair_within<Dim>(x, nl, i, w.re, [&](Index /*j*/, const Vec<Dim>& rij, Real r, Real r2) {
       M += (w.value(r) / r2) * (rij * rij.transpose());
-    }
+    });
     M /= n0;
     const Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(M, Eigen::EigenvaluesOnly);
     const Real lmax = eig.eigenvalues()(Dim - 1);
@@ -210,13 +203,9 @@ void corrected_gradient(std::span<const Vec<Dim>> x, const NeighborList& nl, con
   check_sizes<Dim>("corrected_gradient", x, nl, targets, std::min({C.size(), phi.size(), out.size()}));
   for_each_index(targets, [&](Index i) {
     Vec<Dim> g = Vec<Dim>::Zero();
-    for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
-      const Real r2 = rij.squaredNorm();
-      const Real r = std::sqrt(r2);
-      if (r >= w.re || r2 == 0) continue;
+    for_each_pair_within<Dim>(x, nl, i, w.re, [&](Index j, const Vec<Dim>& rij, Real r, Real r2) {
       g += ((phi[j] - phi[i]) * w.value(r) / r2) * rij;
-    }
+    });
     out[i] = (C[i] * g) / n0;
   });
 }
@@ -230,13 +219,9 @@ void divergence(std::span<const Vec<Dim>> x, const NeighborList& nl, const Weigh
   const Real scale = Dim / n0;
   for_each_index(targets, [&](Index i) {
     Real s = 0;
-    for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
-      const Real r2 = rij.squaredNorm();
-      const Real r = std::sqrt(r2);
-      if (r >= w.re || r2 == 0) continue;
+    for_each_pair_within<Dim>(x, nl, i, w.re, [&](Index j, const Vec<Dim>& rij, Real r, Real r2) {
       s += (u[j] - u[i]).dot(rij) * w.value(r) / r2;
-    }
+    });
     out[i] = scale * s;
   });
 }
@@ -249,13 +234,9 @@ void corrected_divergence(std::span<const Vec<Dim>> x, const NeighborList& nl, c
   for_each_index(targets, [&](Index i) {
     // sum_j (u_j - u_i) . (C r_ij) w / r^2 = tr(C T) with T = sum_j r_ij (x) (u_j - u_i) w / r^2.
     Mat<Dim> T = Mat<Dim>::Zero();
-    for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
-      const Real r2 = rij.squaredNorm();
-      const Real r = std::sqrt(r2);
-      if (r >= w.re || r2 == 0) continue;
+    for_each_pair_within<Dim>(x, nl, i, w.re, [&](Index j, const Vec<Dim>& rij, Real r, Real r2) {
       T += (w.value(r) / r2) * (rij * (u[j] - u[i]).transpose());
-    }
+    });
     out[i] = (C[i] * T).trace() / n0;
   });
 }

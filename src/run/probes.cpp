@@ -49,20 +49,29 @@ std::vector<Real> ProbeSampler<Dim>::sample(const ParticleSystem<Dim>& ps) const
     auto near = [&](Index i) { return (x[i] - pr.position).squaredNorm() < r2; };
     switch (pr.spec.quantity) {
       case ProbeSpec::Quantity::Pressure: {
-        // Sum over fluid then wall particles; a probe with nobody in range reads 0 (dry sensor).
-        Real sum = 0, count = 0;
-        for (Range r : {fluid, wall}) {
-          sum += reduce_sum<Real>(r.begin, r.end, 0.0, [&](Index i) { return near(i) ? p[i] : 0.0; });
-          count += reduce_sum<Real>(r.begin, r.end, 0.0, [&](Index i) { return near(i) ? 1.0 : 0.0; });
-        }
-        out.push_back(count > 0 ? sum / count : 0.0);
+        // Mean over fluid and wall particles in range; a probe with nobody in range reads 0 (dry
+        // sensor). One reduction per range accumulates (sum of p, count) together.
+        using SumCount = Eigen::Matrix<Real, 2, 1>;
+        SumCount acc = SumCount::Zero();
+        for (Range r : {fluid, wall})
+          acc += reduce_sum<SumCount>(r.begin, r.end, SumCount::Zero(), [&](Index i) -> SumCount {
+            return near(i) ? SumCount(p[i], 1.0) : SumCount::Zero();
+          });
+        out.push_back(acc[1] > 0 ? acc[0] / acc[1] : 0.0);
         break;
       }
       case ProbeSpec::Quantity::Velocity: {
-        const Vec<Dim> sum = reduce_sum<Vec<Dim>>(fluid.begin, fluid.end, Vec<Dim>::Zero(),
-                                                  [&](Index i) -> Vec<Dim> { return near(i) ? u[i] : Vec<Dim>::Zero(); });
-        const Real count = reduce_sum<Real>(fluid.begin, fluid.end, 0.0, [&](Index i) { return near(i) ? 1.0 : 0.0; });
-        for (int d = 0; d < Dim; ++d) out.push_back(count > 0 ? sum[d] / count : 0.0);
+        // (sum of u, count) in one reduction.
+        using SumCount = Eigen::Matrix<Real, Dim + 1, 1>;
+        const SumCount acc = reduce_sum<SumCount>(fluid.begin, fluid.end, SumCount::Zero(), [&](Index i) -> SumCount {
+          SumCount v = SumCount::Zero();
+          if (near(i)) {
+            v.template head<Dim>() = u[i];
+            v[Dim] = 1;
+          }
+          return v;
+        });
+        for (int d = 0; d < Dim; ++d) out.push_back(acc[Dim] > 0 ? acc[d] / acc[Dim] : 0.0);
         break;
       }
       case ProbeSpec::Quantity::FrontX: {
