@@ -118,8 +118,12 @@ struct FluidParams {
   Real collision_coefficient = 0.2;   ///< k: fraction of the approach velocity removed (pair)
   bool collision_with_boundaries = true;  ///< fluid also collides with wall/dummy/solid (they receive nothing)
 
+  // ---- dynamic stabilisation (Tsuruta et al. 2013) ------------------------------------------------------
+  bool dynamic_stabilisation = true;
+  Real dynamic_stabilisation_distance_l0 = 0.95;  ///< pairs closer than this * l0 are pushed apart
+
   // ---- pressure gradient -----------------------------------------------------------------------------
-  PressureGradientForm gradient = PressureGradientForm::SymmetricSum;
+  PressureGradientForm gradient = PressureGradientForm::Corrected;
   Real gc_min_rcond = 0.2;  ///< GC: reciprocal condition number below which C_i falls back to d I
 
   // ---- neighbour list ----------------------------------------------------------------------------------
@@ -145,6 +149,8 @@ struct FluidParams {
     if (isolated_neighbor_count < 0) bad("isolated_neighbor_count must be >= 0");
     if (!(collision_distance_l0 > 0 && collision_distance_l0 < 1)) bad("collision_distance_l0 must lie in (0, 1)");
     if (!(collision_coefficient >= 0 && collision_coefficient <= 1)) bad("collision_coefficient must lie in [0, 1]");
+    if (!(dynamic_stabilisation_distance_l0 > 0 && dynamic_stabilisation_distance_l0 <= 1))
+      bad("dynamic_stabilisation_distance_l0 must lie in (0, 1]");
     if (!(gc_min_rcond > 0 && gc_min_rcond < 1)) bad("gc_min_rcond must lie in (0, 1)");
     if (!(neighbor_skin_safety >= 1)) bad("neighbor_skin_safety must be >= 1");
   }

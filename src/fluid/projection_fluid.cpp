@@ -4,6 +4,7 @@
 #include "core/numerical_failure.hpp"
 #include "core/parallel.hpp"
 #include "fluid/boundary_pressure.hpp"
+#include "fluid/dynamic_stabilisation.hpp"
 #include "fluid/free_surface.hpp"
 #include "fluid/particle_collision.hpp"
 #include "fluid/ppe_solver.hpp"
@@ -12,6 +13,7 @@
 #include "fluid/pressure_gradient.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -127,6 +129,7 @@ FluidStepStats ProjectionFluid<Dim>::step(Real dt, NeighborSearch<Dim>& search) 
   solve_pressure_equation(stats);                  // PCG, warm start from p^n
   finish_pressure(stats);                          // clamp p < 0, dummy pressure
   correct(dt);                                     // pressure gradient -> u^{n+1}, r^{n+1}
+  stabilise(dt, stats);                            // Tsuruta et al. (2013) dynamic stabilisation
   finish_stats(dt, stats);                         // diagnostics, ppe_role field
 
   time_s_ += dt;
@@ -300,6 +303,13 @@ void ProjectionFluid<Dim>::finish_pressure(FluidStepStats& stats) {
   const auto x = ps_[ps_.position];
   extrapolate_excluded_pressure<Dim>(std::span<const VecD>(x.data(), x.size()), nl_, roles, kernels_.gradient,
                                      params_.density_kg_m3, params_.gravity<Dim>(), params_.clamp_negative_pressure, p);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::stabilise(Real dt, FluidStepStats& stats) {
+  if (!params_.dynamic_stabilisation) return;
+  const DynamicStabilisationParams dp{params_.dynamic_stabilisation_distance_l0 * l0_, reference_.number_density.n0};
+  stats.stabilised_count = apply_dynamic_stabilisation<Dim>(ps_[ps_.position], ps_[ps_.velocity], nl_, fluid_, dp, dt, du_);
 }
 
 template <int Dim>

@@ -47,6 +47,7 @@ struct FluidStepStats {
   Index surface_count = 0;         ///< Dirichlet p = 0 particles (fluid and boundary)
   Index isolated_count = 0;        ///< fluid particles with too few neighbours
   Index collision_count = 0;       ///< fluid particles whose velocity the collision model changed
+  Index stabilised_count = 0;      ///< fluid particles moved by dynamic stabilisation
   Index clamped_count = 0;         ///< negative pressures set to 0
   Real min_number_density_ratio = 1;  ///< min n*/n0 over non-isolated fluid
   Real max_number_density_ratio = 1;  ///< max n*/n0 over non-isolated fluid
@@ -105,6 +106,7 @@ class ProjectionFluid {
   void solve_pressure_equation(FluidStepStats& stats);
   void finish_pressure(FluidStepStats& stats);
   void correct(Real dt);
+  void stabilise(Real dt, FluidStepStats& stats);
   void finish_stats(Real dt, FluidStepStats& stats);
 
   [[noreturn]] void fail(const std::string& what, const std::string& limit, std::int64_t particle = -1) const;

@@ -146,6 +146,7 @@ class Simulation {
     stats_.record("surface_particles", f.surface_count);
     stats_.record("isolated_particles", f.isolated_count);
     stats_.record("collisions", f.collision_count);
+    stats_.record("stabilised", f.stabilised_count);
     stats_.record("min_number_density_ratio", f.min_number_density_ratio);
     stats_.record("max_number_density_ratio", f.max_number_density_ratio);
     stats_.record("max_speed_m_s", f.max_speed_m_s);

@@ -124,12 +124,17 @@ TableSchema<FluidSpec> fluid_keys() {
                         "Fraction of the normal approach velocity a colliding pair loses."),
               boolean<S>("collision_with_boundaries", &S::collision_with_boundaries,
                          "Fluid particles also collide with wall, dummy and solid particles."),
+              boolean<S>("dynamic_stabilisation", &S::dynamic_stabilisation,
+                         "Dynamic stabilisation (Tsuruta et al. 2013): push apart pairs closer than the distance below."),
+              number<S>("dynamic_stabilisation_distance_l0", &S::dynamic_stabilisation_distance_l0, "l0",
+                        bounds::gt_le(0, 1), "Dynamic stabilisation acts on pairs closer than this times l0."),
               choice<S>("pressure_gradient", &S::gradient,
                         {{"cmps", PressureGradientForm::Antisymmetric},
                          {"symmetric_sum", PressureGradientForm::SymmetricSum},
                          {"original", PressureGradientForm::Original},
                          {"gc", PressureGradientForm::Corrected}},
-                        "Corrector pressure gradient: symmetric_sum (p_i + p_j, momentum-conserving), gc, original, cmps."),
+                        "Corrector pressure gradient: gc (gradient correction, exact for linear p), symmetric_sum "
+                        "(p_i + p_j, momentum-conserving), original, cmps."),
               number<S>("gc_min_rcond", &S::gc_min_rcond, "", bounds::gt_lt(0, 1),
                         "GC falls back to the plain gradient where the corrective matrix is worse conditioned."),
           }};

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Coarse still-water tank (benchmarks.md §7d): a 0.4 m deep column at l0 = 0.02 m (20 layers) in a
 // tank with 1 wall and 2 dummy layers. After settling, the pressure must be hydrostatic: the wall
-// pressure on the floor within a few % of rho g H, a linear profile with slope rho g, no particle
+// pressure on the floor within 1 % of rho g H (the Dirichlet row p = 0 is the top row of particle
+// centres, H - l0/2, and the floor wall row lies at -l0/2, so the wall row is at depth H), a linear profile with slope rho g, no particle
 // escapes, and the mean n/n0 drift small. Catches sign and factor errors in every term of the step.
 #include "core/cell_list_search.hpp"
 #include "fluid/projection_fluid.hpp"
@@ -17,7 +18,7 @@ namespace mpsfsi {
 namespace {
 
 struct HydrostaticResult {
-  Real floor_pressure_ratio = 0;  ///< time-mean wall pressure on the floor / (rho g (H + l0/2))
+  Real floor_pressure_ratio = 0;  ///< time-mean wall pressure on the floor / (rho g H)
   Real slope_ratio = 0;           ///< time-mean fitted -dp/dy of inner fluid / (rho g)
   Real rms_speed = 0;             ///< RMS |u| of the fluid at the end [m/s]
   Real mean_n_ratio_drift = 0;    ///< mean n/n0 - 1 over inner fluid at the end
@@ -54,7 +55,7 @@ std::pair<Real, Real> pressure_measures(const ParticleSystem<2>& ps, const Proje
     ++m;
   }
   const Real b = (m * syp - sy * sp) / (m * syy - sy * sy);
-  return {sum / cnt / (rho * g * (H + l0 / 2)), -b / (rho * g)};
+  return {sum / cnt / (rho * g * H), -b / (rho * g)};
 }
 
 HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
@@ -105,36 +106,41 @@ HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {
 }
 
 void print(const char* name, const HydrostaticResult& r) {
-  std::printf("[hydrostatic %s] floor p/(rho g (H+l0/2)) = %.4f, slope/(rho g) = %.4f, rms|u| = %.2e m/s, "
+  std::printf("[hydrostatic %s] floor p/(rho g H) = %.4f, slope/(rho g) = %.4f, rms|u| = %.2e m/s, "
               "mean n/n0 - 1 = %.2e, escaped %d, interior surface %d, max PPE iterations %d\n",
               name, r.floor_pressure_ratio, r.slope_ratio, r.rms_speed, r.mean_n_ratio_drift, r.escaped,
               r.interior_surface, r.max_iterations);
 }
 
 // rho g H at the floor, slope rho g, at rest: a factor 2 in the source, a sign error in the gradient or
-// a missing 1/rho would each miss these bands by far more than 5 %.
+// a missing 1/rho would each miss these 1 % bands by far more. Defaults: mixed source, standard
+// Laplacian, GC gradient with dynamic stabilisation, IC. Measured (0.6 s): floor 0.998, slope 1.000,
+// rms |u| 1.8e-3 m/s.
 TEST(Hydrostatic, DefaultModelGivesHydrostaticPressure) {
-  const FluidParams params;  // defaults: mixed source, standard Laplacian, symmetric-sum gradient, IC
+  const FluidParams params;
   const HydrostaticResult r = run_tank(params, 0.6, 1e-3);
   print("default", r);
   EXPECT_TRUE(r.all_converged);
-  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.06);
-  EXPECT_NEAR(r.slope_ratio, 1.0, 0.06);
-  EXPECT_LT(r.rms_speed, 0.05 * std::sqrt(9.81 * kDepth));  // residual motion < 5 % of sqrt(g H)
-  EXPECT_LT(std::abs(r.mean_n_ratio_drift), 0.02);
+  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.01);
+  EXPECT_NEAR(r.slope_ratio, 1.0, 0.01);
+  EXPECT_LT(r.rms_speed, 0.005 * std::sqrt(9.81 * kDepth));  // residual motion < 0.5 % of sqrt(g H)
+  EXPECT_LT(std::abs(r.mean_n_ratio_drift), 0.005);
   EXPECT_EQ(r.escaped, 0);
   EXPECT_EQ(r.interior_surface, 0);
 }
 
-// GC (Khayyer & Gotoh 2011) is exact for a linear p, so it must do at least as well.
-TEST(Hydrostatic, GradientCorrectionGivesHydrostaticPressure) {
+// The momentum-conserving symmetric-sum gradient (p_i + p_j) carries the column only through the
+// lattice distortion its 2 p_i sum r w / r^2 term induces: hydrostatic within a few %, but the
+// initial transient does not decay (measured rms |u| 0.056 m/s against 1.8e-3 with GC + DS).
+TEST(Hydrostatic, SymmetricSumGradientGivesHydrostaticPressureWithinAFewPercent) {
   FluidParams params;
-  params.gradient = PressureGradientForm::Corrected;
+  params.gradient = PressureGradientForm::SymmetricSum;
+  params.dynamic_stabilisation = false;
   const HydrostaticResult r = run_tank(params, 0.6, 1e-3);
-  print("gc", r);
-  EXPECT_LT(r.rms_speed, 0.01 * std::sqrt(9.81 * kDepth));
-  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.05);
-  EXPECT_NEAR(r.slope_ratio, 1.0, 0.05);
+  print("symmetric_sum", r);
+  EXPECT_NEAR(r.floor_pressure_ratio, 1.0, 0.06);
+  EXPECT_NEAR(r.slope_ratio, 1.0, 0.06);
+  EXPECT_LT(r.rms_speed, 0.05 * std::sqrt(9.81 * kDepth));
   EXPECT_EQ(r.escaped, 0);
 }
 

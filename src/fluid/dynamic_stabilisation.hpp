@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// Dynamic stabilisation DS of Tsuruta, Khayyer & Gotoh (2013), Comput. Fluids 82:158,
+// doi 10.1016/j.compfluid.2013.05.001 (method.md §1.5), applied after the pressure correction.
+//
+// For a pair closer than d = distance_l0 * l0, the minimum kinematic repulsion that stops it
+// approaching within one step:
+//   du_i = -(1/(2 n0 dt)) sum_{j: r_ij < d} (d - r_ij) r_ij / r_ij,      r_i += dt du_i,
+// (r_ij = x_j - x_i), the form of openmps `DynamicStabilize` with the pair direction taken from
+// the current positions, so the perpendicular part of that implementation is zero. There is no
+// stiffness to tune. The pair term is antisymmetric: for two fluid particles du_j = -du_i, so fluid
+// linear momentum is conserved exactly; boundary partners (wall, dummy, solid) only push.
+// Gather form: each fluid particle sums its own pairs from positions frozen before the pass.
+#pragma once
+
+#include "core/neighbor_list.hpp"
+#include "core/types.hpp"
+
+#include <span>
+
+namespace mpsfsi {
+
+struct DynamicStabilisationParams {
+  Real distance_m = 0;  ///< d: pairs closer than this are pushed apart
+  Real n0 = 1;          ///< reference number density (number-density kernel)
+};
+
+/// Applies DS to every fluid particle in `fluid`; x_frozen is scratch (one entry per particle).
+/// Returns the number of fluid particles moved.
+template <int Dim>
+Index apply_dynamic_stabilisation(std::span<Vec<Dim>> x, std::span<Vec<Dim>> u, const NeighborList& nl, Range fluid,
+                                  const DynamicStabilisationParams& params, Real dt, std::span<Vec<Dim>> du);
+
+}  // namespace mpsfsi
