@@ -50,6 +50,7 @@ struct FluidStepStats {
   Index stabilised_count = 0;      ///< fluid particles moved by dynamic stabilisation
   Index clamped_count = 0;         ///< negative pressures set to 0
   Real min_number_density_ratio = 1;  ///< min n*/n0 over non-isolated fluid
+  Real mean_inner_number_density_ratio = 1;  ///< mean n*/n0 over inner (not surface) fluid: the volume measure
   Real max_number_density_ratio = 1;  ///< max n*/n0 over non-isolated fluid
   Real max_speed_m_s = 0;             ///< max |u^{n+1}| over fluid
   Real max_acceleration_m_s2 = 0;     ///< max |u^{n+1} - u^n| / dt over fluid

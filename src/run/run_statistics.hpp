@@ -51,6 +51,12 @@ class RunStatistics {
   void record(const std::string& name, Real value) { figures_[name].add(value); }
   /// Accumulated wall time of one part of the step [s].
   void add_time(const std::string& part, double seconds) { profile_[part] += seconds; }
+  /// Mean n/n0 of the inner fluid after a step: the first and the last value give the volume drift.
+  void record_fluid_volume(Real mean_n_ratio) {
+    if (!have_volume_) first_volume_ = mean_n_ratio;
+    have_volume_ = true;
+    last_volume_ = mean_n_ratio;
+  }
   void set_solver_line(std::string s) { solver_line_ = std::move(s); }
   [[nodiscard]] const std::string& solver_line() const { return solver_line_; }
 
@@ -75,6 +81,11 @@ class RunStatistics {
     cons.set("linear_momentum_final_kg_m_s", mom1);
     cons.set("kinetic_energy_initial_J", initial_kinetic_);
     cons.set("kinetic_energy_final_J", kinetic_energy(ps));
+    if (have_volume_) {
+      cons.set("fluid_mean_n_ratio_first_step", first_volume_);
+      cons.set("fluid_mean_n_ratio_final", last_volume_);
+      cons.set("fluid_mean_n_ratio_drift", last_volume_ / first_volume_ - 1);  // n ~ 1/volume: > 0 = compressed
+    }
     if (Dim == 2) cons.set("note", "2D: momentum per metre of span [kg/s], energy per metre [J/m]");
     s.set("conservation", cons);
     JsonValue prof = JsonValue::object();
@@ -108,6 +119,8 @@ class RunStatistics {
   std::vector<Real> mass_by_body_;
   Vec<Dim> initial_momentum_ = Vec<Dim>::Zero();
   Real initial_kinetic_ = 0;
+  bool have_volume_ = false;
+  Real first_volume_ = 1, last_volume_ = 1;
 };
 
 }  // namespace mpsfsi

@@ -149,6 +149,7 @@ class Simulation {
     stats_.record("stabilised", f.stabilised_count);
     stats_.record("min_number_density_ratio", f.min_number_density_ratio);
     stats_.record("max_number_density_ratio", f.max_number_density_ratio);
+    stats_.record_fluid_volume(f.mean_inner_number_density_ratio);
     stats_.record("max_speed_m_s", f.max_speed_m_s);
     stats_.add_time("neighbor_search", f.timings.neighbor_search_s);
     stats_.add_time("ppe_assembly", f.timings.ppe_assembly_s);
