@@ -10,6 +10,7 @@ Error metrics (T <= 3, the range of the issue's pass criterion):
   rms_ko       RMS of Z_sim - Z_exp at the Koshizuka-Oka experimental points
   max_outside  the largest distance by which Z_sim leaves the band spanned by the three
                experimental curves (0 = inside the data spread everywhere)
+  rms_mps      RMS of Z_sim - Z_MPS at the points of Koshizuka & Oka's own MPS result (same method)
 Prints a one-line table row and writes dam_break_front.png in the output directory.
 Exit code 0 when max_outside <= --tolerance, 1 otherwise.
 """
@@ -59,6 +60,9 @@ def main():
         "Martin & Moyce 1952, a = 2.25 in": mt.read_reference(os.path.join(data_dir, "front_martin_moyce1952_n2_2_a2.25in.csv")),
         "Martin & Moyce 1952, a = 1.125 in": mt.read_reference(os.path.join(data_dir, "front_martin_moyce1952_n2_2_a1.125in.csv")),
     }
+    mps_T, mps_Z = mt.read_reference(os.path.join(data_dir, "front_koshizuka_oka1996_mps.csv"))
+    sq_mps = [(mt.interp(t, T, Z) - z) ** 2 for t, z in zip(mps_T, mps_Z) if t <= args.t_max and mt.interp(t, T, Z) is not None]
+    rms_mps = (sum(sq_mps) / len(sq_mps)) ** 0.5 if sq_mps else float("nan")
     ko_T, ko_Z = refs["Koshizuka & Oka 1996 experiment"]
     sq = [(mt.interp(t, T, Z) - z) ** 2 for t, z in zip(ko_T, ko_Z) if t <= args.t_max and mt.interp(t, T, Z) is not None]
     rms_ko = (sum(sq) / len(sq)) ** 0.5 if sq else float("nan")
@@ -75,9 +79,9 @@ def main():
         lo, hi = min(vals), max(vals)
         max_outside = max(max_outside, lo - z, z - hi, 0.0)
 
-    print("case,particles_fluid,steps,wall_time_s,rms_Z_vs_KO,max_outside_band_Z,points_in_band_check")
-    print(f"dam_break_front,{summary['particles']['fluid']},{summary['steps']},"
-          f"{summary.get('wall_time_s', wall or 0):.1f},{rms_ko:.4f},{max_outside:.4f},{n_checked}")
+    print("case,l0_m,particles_fluid,steps,wall_time_s,rms_Z_vs_KO,max_outside_band_Z,points_in_band_check,rms_Z_vs_KO_MPS")
+    print(f"dam_break_front,{summary['particle_spacing_m']:g},{summary['particles']['fluid']},{summary['steps']},"
+          f"{summary.get('wall_time_s', wall or 0):.1f},{rms_ko:.4f},{max_outside:.4f},{n_checked},{rms_mps:.4f}")
 
     if not args.no_plot:
         import matplotlib
@@ -86,6 +90,7 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4.5))
         for (name, (rt, rz)), m in zip(refs.items(), "osd"):
             ax.plot(rt, rz, m, mfc="none", label=name)
+        ax.plot(mps_T, mps_Z, "--", color="0.5", label="Koshizuka & Oka 1996 MPS")
         ax.plot(T, Z, "-", color="k", label=f"mpsfsi ({summary['particles']['fluid']} fluid particles)")
         ax.set_xlim(0, max(args.t_max + 0.5, 3.5))
         ax.set_ylim(0.9, 4.2)
