@@ -140,29 +140,36 @@ BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner
   check_spacing(l0);
   if (wall_layers < 0 || dummy_layers < 0) throw std::invalid_argument("layer counts must be >= 0");
   const int layers = wall_layers + dummy_layers;
-  const Real thick = layers * l0;
-  Vec<Dim> lo = inner_min - Vec<Dim>::Constant(thick);
-  Vec<Dim> hi = inner_max + Vec<Dim>::Constant(thick);
-  if (open_top) hi[Dim - 1] = inner_max[Dim - 1];
+  // Per axis: the global lattice coordinates inside the inner box (layer 0, where the fluid fill
+  // lies too), then `layers` rows at l0/2, 3 l0/2, ... outside each face (layer 1, 2, ...). Each
+  // face places its own rows, so a face that falls on a lattice point (e.g. 1.61 m at l0 = 4 mm)
+  // still gets its full set of layers at l0/2 behind it.
+  struct Coordinate {
+    Real x;
+    int layer;
+  };
+  std::array<std::vector<Coordinate>, 3> axis;
+  for (int d = 0; d < Dim; ++d) {
+    auto& c = axis[static_cast<std::size_t>(d)];
+    for (int k = layers; k >= 1; --k) c.push_back({inner_min[d] - (k - 0.5) * l0, k});
+    const auto [first, last] = lattice_index_range(inner_min[d], inner_max[d], l0);
+    for (long long k = first; k <= last; ++k) c.push_back({lattice_coordinate(k, l0), 0});
+    if (!(open_top && d == Dim - 1))
+      for (int k = 1; k <= layers; ++k) c.push_back({inner_max[d] + (k - 0.5) * l0, k});
+  }
+  if constexpr (Dim == 2) axis[2] = {{0, 0}};
   BoundaryLayers<Dim> out;
-  for_each_lattice_point<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
-    // Chebyshev distance outside the inner box; 0 inside.
-    Real depth = 0;
-    for (int d = 0; d < Dim; ++d) {
-      if (open_top && d == Dim - 1) {
-        depth = std::max(depth, inner_min[d] - p[d]);
-      } else {
-        depth = std::max({depth, inner_min[d] - p[d], p[d] - inner_max[d]});
+  for (const auto& c2 : axis[2])
+    for (const auto& c1 : axis[1])
+      for (const auto& c0 : axis[0]) {
+        const int layer = std::max({c0.layer, c1.layer, c2.layer});  // Chebyshev layer index
+        if (layer == 0) continue;
+        Vec<Dim> p;
+        p[0] = c0.x;
+        p[1] = c1.x;
+        if constexpr (Dim == 3) p[2] = c2.x;
+        (layer <= wall_layers ? out.wall : out.dummy).push_back(p);
       }
-    }
-    if (depth <= 0) return;
-    const int layer = static_cast<int>(std::ceil(depth / l0 - 1e-9));  // 1 = first layer behind the face
-    if (layer <= wall_layers) {
-      out.wall.push_back(p);
-    } else if (layer <= layers) {
-      out.dummy.push_back(p);
-    }
-  });
   return out;
 }
 
