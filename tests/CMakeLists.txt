@@ -32,6 +32,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
 
+# Coarse validation runs of tools/validate_*.py, labelled `validation`.
+add_subdirectory(validation)
+
 # find_package(mpsfsi) from an installed tree works for a downstream project.
 add_test(NAME install.find_package_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check-install.sh ${PROJECT_BINARY_DIR})

@@ -61,3 +61,55 @@ def interp(x, xs, ys):
 def fail(msg):
     print("error: " + msg, file=sys.stderr)
     sys.exit(1)
+
+
+def moving_average(xs, ys, width):
+    """Centred moving average of a sampled signal over a window of `width` in x (the samples may be
+    unevenly spaced): y_f(x_i) = mean of the y_j with |x_j - x_i| <= width / 2. width <= 0 returns ys."""
+    if width <= 0:
+        return list(ys)
+    out, lo, hi, s = [], 0, 0, 0.0
+    n = len(xs)
+    for i in range(n):
+        while hi < n and xs[hi] <= xs[i] + 0.5 * width:
+            s += ys[hi]
+            hi += 1
+        while xs[lo] < xs[i] - 0.5 * width:
+            s -= ys[lo]
+            lo += 1
+        out.append(s / (hi - lo))
+    return out
+
+
+def first_crossing(xs, ys, level, x_min=None):
+    """Smallest x (linearly interpolated between samples) at which y reaches `level`, searching
+    x >= x_min; None when it never does."""
+    prev = None
+    for x, y in zip(xs, ys):
+        if x_min is not None and x < x_min:
+            continue
+        if y >= level:
+            if prev is None or x == prev[0]:
+                return x
+            return prev[0] + (level - prev[1]) / (y - prev[1]) * (x - prev[0])
+        prev = (x, y)
+    return None
+
+
+def window_mean(xs, ys, a, b):
+    """Mean of the piecewise-linear signal (xs, ys) over [a, b] (trapezoidal rule); None when the
+    samples do not cover the window."""
+    if not xs or a < xs[0] or b > xs[-1] or b <= a:
+        return None
+    pts = [(a, interp(a, xs, ys))] + [(x, y) for x, y in zip(xs, ys) if a < x < b] + [(b, interp(b, xs, ys))]
+    area = sum(0.5 * (y0 + y1) * (x1 - x0) for (x0, y0), (x1, y1) in zip(pts, pts[1:]))
+    return area / (b - a)
+
+
+def window_max(xs, ys, a, b):
+    """(x, y) of the largest sample with a <= x <= b; None when there is none."""
+    best = None
+    for x, y in zip(xs, ys):
+        if a <= x <= b and (best is None or y > best[1]):
+            best = (x, y)
+    return best

@@ -12,7 +12,7 @@ Error metrics (T <= 3, the range of the issue's pass criterion):
                experimental curves (0 = inside the data spread everywhere)
   rms_mps      RMS of Z_sim - Z_MPS at the points of Koshizuka & Oka's own MPS result (same method)
 Prints a one-line table row and writes dam_break_front.png in the output directory.
-Exit code 0 when max_outside <= --tolerance, 1 otherwise.
+Exit code 0 when max_outside <= --tolerance (and rms_mps <= --mps-tolerance if given), 1 otherwise.
 """
 import argparse
 import os
@@ -35,6 +35,8 @@ def main():
     ap.add_argument("--existing", action="store_true", help="do not run; analyse the results already in --out")
     ap.add_argument("--t-max", type=float, default=3.0, help="largest T = t sqrt(2g/L) compared")
     ap.add_argument("--tolerance", type=float, default=0.1, help="allowed distance outside the data band (in Z)")
+    ap.add_argument("--mps-tolerance", type=float, default=None,
+                    help="also require rms_mps <= this (RMS against Koshizuka & Oka's MPS curve)")
     ap.add_argument("--no-plot", action="store_true")
     args = ap.parse_args()
 
@@ -103,7 +105,8 @@ def main():
         fig.tight_layout()
         fig.savefig(png, dpi=120)
         print(f"plot: {png}")
-    return 0 if max_outside <= args.tolerance else 1
+    ok = max_outside <= args.tolerance and (args.mps_tolerance is None or rms_mps <= args.mps_tolerance)
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

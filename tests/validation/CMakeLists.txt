@@ -1,0 +1,60 @@
+# SPDX-License-Identifier: MIT
+# Coarse validation runs, labelled `validation`: each runs a tools/validate_*.py script at a coarse
+# resolution and a short end time and passes when the script's own criterion holds (exit code 0).
+# The full-resolution runs and their errors are in docs/validation.md.
+
+set(MPSFSI_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3.11+ for tools/validate_*.py (matplotlib optional)")
+if(NOT EXISTS ${MPSFSI_PYTHON})
+  message(STATUS "validation tests skipped: ${MPSFSI_PYTHON} not found")
+  return()
+endif()
+# Without matplotlib the scripts still run and check; they only skip the PNG.
+execute_process(COMMAND ${MPSFSI_PYTHON} -c "import matplotlib" RESULT_VARIABLE mpsfsi_no_matplotlib
+                OUTPUT_QUIET ERROR_QUIET)
+set(mpsfsi_plot_arg)
+if(NOT mpsfsi_no_matplotlib EQUAL 0)
+  set(mpsfsi_plot_arg --no-plot)
+endif()
+
+# Dam break with wall pressure sensors (Lobovsky et al. 2014, H = 0.3 m) at l0 = 0.006 m (5 000 fluid
+# particles, H / l0 = 50) to T = t sqrt(g/H) = 4.5 (past the impact, into the plateau), one thread
+# (about 30-60 s; identical results with 2). Checks the time of first impact (filtered p / (rho g H)
+# first >= 0.3) at the lowest usable sensor, S3 at this l0 (S1 at 3 mm lies inside the floor corner
+# that l0 does not resolve; see the script), within 0.1 in T of the experiment's median curve
+# (2.53). 0.1 in T (17 ms, 4 % of the arrival time) is twice the spread between the references:
+# the delta-SPH of De Courcy 2024 reaches 0.3 at the same height 0.05 earlier (2.48), and at the
+# lowest sensor 0.05 earlier too (2.38 against 2.43). A wrong gravity or length factor moves the
+# impact by more than 0.3. Measured (GC + DS defaults): +0.053 at this l0, +0.043 at l0 = 0.005;
+# at l0 = 0.01 the impact is +0.13 to +0.17 late (too coarse for a 30 mm sensor: 3 l0).
+add_test(NAME validation.dam_break_pressure_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_wall_pressure.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_pressure_coarse
+                 --set simulation.particle_spacing_m=0.006 --t-end 4.5 --threads 1
+                 --sensor auto --tolerance 0.1 ${mpsfsi_plot_arg})
+set_tests_properties(validation.dam_break_pressure_coarse PROPERTIES LABELS validation TIMEOUT 300)
+
+# Hydrostatic tank, the example itself (1 m deep, l0 = 0.02 m, 2 500 fluid particles, 2 s, one
+# thread, about 20-40 s): floor wall pressure within 1 % of rho g H and interior volume drift below
+# 0.1 % (the issue's targets). Measured: -0.70 % and -1.9e-5. A factor 2 in any PPE term or a wrong
+# gravity sign misses the 1 % band by tens of per cent.
+add_test(NAME validation.hydrostatic_tank
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_hydrostatic.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic_tank --threads 1
+                 --tolerance 0.01 --volume-tolerance 1e-3 ${mpsfsi_plot_arg})
+set_tests_properties(validation.hydrostatic_tank PROPERTIES LABELS validation TIMEOUT 300)
+
+# Dam break front (Koshizuka & Oka 1996 geometry) at l0 = L/20 = 7.3 mm (800 fluid particles) to
+# T = 3, one thread (a few seconds). The 2D inviscid front runs ahead of the experiments, as KO's own
+# MPS does (docs/validation.md), so the test pins (a) the distance outside the experimental band,
+# measured 0.30 in Z, below 0.4, and (b) the RMS against KO's MPS curve, measured 0.046 (0.027 at
+# 4 mm, 0.018 at 2 mm), below 0.08. Halving gravity slows the front by a factor sqrt(2) in T and
+# moves Z by about 0.8 at T = 2.
+add_test(NAME validation.dam_break_front_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_dam_break.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_front_coarse --threads 1
+                 --set simulation.particle_spacing_m=0.0073 "--set=domain.min_m=[-0.03,-0.03]"
+                 "--set=domain.max_m=[0.62,0.6]" --tolerance 0.4 --mps-tolerance 0.08 ${mpsfsi_plot_arg})
+set_tests_properties(validation.dam_break_front_coarse PROPERTIES LABELS validation TIMEOUT 300)
