@@ -58,6 +58,7 @@ struct ProbeSpec {
   Point position_m{};      ///< probe point
   Real radius_m = 0;       ///< averaging radius (0: 1.5 particle spacings)
   int source_line = 0;
+  std::string body;        ///< force: the wall or solid body the fluid pressure acts on
 
   friend bool operator==(const ProbeSpec&, const ProbeSpec&) = default;
 };

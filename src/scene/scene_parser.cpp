@@ -768,6 +768,19 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) const {
                  " has it too); expected a unique name",
              "a unique name");
     }
+    if (p.quantity == ProbeSpec::Quantity::Force) {
+      const auto b = std::find_if(scene.bodies.begin(), scene.bodies.end(), [&](const BodySpec& s) { return s.name == p.body; });
+      if (b == scene.bodies.end() || b->kind == BodyKind::Fluid) {
+        std::string names;
+        for (const auto& s : scene.bodies)
+          if (s.kind != BodyKind::Fluid) names += (names.empty() ? "\"" : ", \"") + s.name + "\"";
+        const std::string e = "the name of a wall or solid body" + (names.empty() ? std::string() : " (" + names + ")");
+        fail(node_or_table(t, "body"), path + ".body",
+             path + ".body = \"" + p.body + "\": " + (b == scene.bodies.end() ? "no such body" : "a fluid body") +
+                 "; expected " + e,
+             e);
+      }
+    }
     if (!inside(Box{p.position_m, p.position_m})) {
       const std::string e = "a point inside the domain " + box_text(domain, dim);
       fail(node_or_table(t, "position_m"), path + ".position_m",

@@ -223,11 +223,15 @@ TableSchema<ProbeSpec> probe_keys() {
                         "Sampled quantity: pressure [Pa] (mean over fluid and wall particles within radius_m), "
                         "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
                         "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
-                        "a surge front), displacement and force (solid bodies).")
+                        "a surge front), force [N/m in 2D, N in 3D] (fluid pressure force on the body named by "
+                        "probe.body, one column per component), displacement (solid bodies).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
                         "Averaging radius (front_x: half-height of the band); 0 means 1.5 l0."),
+              text<S>("body", &S::body, "force: name of the wall or solid body the fluid pushes on.")
+                  .require()
+                  .only_when("quantity", {"force"}),
           }};
 }
 
