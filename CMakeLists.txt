@@ -29,6 +29,11 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+# hypre (BoomerAMG PPE preconditioner, libhypre-dev): Debian ships neither a CMake config nor a
+# pkg-config file, so find the header and library directly. Debian's hypre is built with MPI.
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
+find_package(MPI REQUIRED COMPONENTS C)
 
 # ---- warnings -------------------------------------------------------------------------------------
 add_library(mpsfsi_warnings INTERFACE)
@@ -58,6 +63,11 @@ endfunction()
 
 mpsfsi_layer(mpsfsi_core DIRS core DEPS Eigen3::Eigen OpenMP::OpenMP_CXX nanoflann::nanoflann)
 mpsfsi_layer(mpsfsi_physics DIRS fluid solid interface DEPS mpsfsi_core)
+# hypre and MPI stay private: only src/fluid/ppe_amg_preconditioner.cpp includes them. The static
+# library's export still lists them as link-only dependencies (mpsfsiConfig.cmake finds MPI).
+target_include_directories(mpsfsi_physics SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(mpsfsi_physics PRIVATE ${HYPRE_LIBRARY} MPI::MPI_C)
+target_compile_definitions(mpsfsi_physics PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 mpsfsi_layer(mpsfsi_io DIRS io DEPS mpsfsi_physics)
 target_link_libraries(mpsfsi_io PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES}
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev
   libcli11-dev
+  libhypre-dev
   python3 python3-matplotlib python3-h5py python3-numpy
 )
 

@@ -9,6 +9,11 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.path.join(os.path.dirname(ROOT), "shared")
+# Reference curves: ../shared/data when the project's shared folder sits beside the checkout, else
+# the copy in data/reference/ (same files; a clean CI checkout has only the repository).
+# MPSFSI_REFERENCE_DATA overrides both.
+DATA = os.environ.get("MPSFSI_REFERENCE_DATA") or (
+    os.path.join(SHARED, "data") if os.path.isdir(os.path.join(SHARED, "data")) else os.path.join(ROOT, "data", "reference"))
 DEFAULT_BINARY = os.path.join(ROOT, "build", "release", "mpsfsi")
 
 
@@ -113,3 +118,65 @@ def window_max(xs, ys, a, b):
         if a <= x <= b and (best is None or y > best[1]):
             best = (x, y)
     return best
+
+
+# ---- solid validation helpers (tools/validate_{oscillating_plate,cantilever,clamped_plate}.py) ----
+
+def load_scene(path):
+    """The scene file as a dict (tomllib, Python 3.11+)."""
+    import tomllib
+    with open(path, "rb") as f:
+        return tomllib.load(f)
+
+
+def scene_value(scene, overrides, dotted, default=None):
+    """A scene key after the --set overrides (the last one wins); `dotted` as in --set
+    (array tables by index: "body.0.max_m")."""
+    import tomllib
+    for o in reversed(overrides):
+        k, _, v = o.partition("=")
+        if k.strip() == dotted:
+            return tomllib.loads("v = " + v)["v"]
+    node = scene
+    for part in dotted.split("."):
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, dict) and part in node:
+            node = node[part]
+        else:
+            return default
+    return node
+
+
+def zero_crossings(xs, ys, x_min=None):
+    """x of every sign change of y (linear interpolation), searching x > x_min."""
+    out = []
+    for k in range(1, len(xs)):
+        if x_min is not None and xs[k - 1] <= x_min:
+            continue
+        y0, y1 = ys[k - 1], ys[k]
+        if (y0 > 0) != (y1 > 0) and y1 != y0:
+            out.append(xs[k - 1] + (0 - y0) / (y1 - y0) * (xs[k] - xs[k - 1]))
+    return out
+
+
+def settled_change(xs, ys, fraction=0.1):
+    """Relative change of y over the last `fraction` of the run: |y_end - y(start of window)| / |y_end|
+    (how far a dynamic-relaxation run is from its static state)."""
+    t_end = xs[-1]
+    start = t_end - fraction * (t_end - xs[0])
+    y_start = interp(start, xs, ys)
+    return abs(ys[-1] - y_start) / abs(ys[-1]) if ys[-1] != 0 else float("inf")
+
+
+def observed_order(h, e):
+    """Observed convergence orders log(e_k / e_{k+1}) / log(h_k / h_{k+1}) between successive
+    resolutions (h decreasing); None where an error is zero or changes sign."""
+    import math
+    out = []
+    for k in range(len(h) - 1):
+        if e[k] == 0 or e[k + 1] == 0 or (e[k] > 0) != (e[k + 1] > 0):
+            out.append(None)
+        else:
+            out.append(math.log(abs(e[k]) / abs(e[k + 1])) / math.log(h[k] / h[k + 1]))
+    return out

@@ -56,7 +56,7 @@ def main():
     half = 0.5 * summary["particle_spacing_m"]
     Z = [(x + half) / L for x in probes["front_x"]]
 
-    data_dir = os.path.join(mt.SHARED, "data", "dam_break_2d")
+    data_dir = os.path.join(mt.DATA, "dam_break_2d")
     refs = {
         "Koshizuka & Oka 1996 experiment": mt.read_reference(os.path.join(data_dir, "front_koshizuka_oka1996_experiment.csv")),
         "Martin & Moyce 1952, a = 2.25 in": mt.read_reference(os.path.join(data_dir, "front_martin_moyce1952_n2_2_a2.25in.csv")),

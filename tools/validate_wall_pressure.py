@@ -152,8 +152,8 @@ def main():
     T = [t / t_unit for t in probes["time_s"]]
     t_end = T[-1]
 
-    lob_dir = os.path.join(mt.SHARED, "data", "dam_break_lobovsky2014")
-    d2_dir = os.path.join(mt.SHARED, "data", "dam_break_2d")
+    lob_dir = os.path.join(mt.DATA, "dam_break_lobovsky2014")
+    d2_dir = os.path.join(mt.DATA, "dam_break_2d")
     results = {}
     for s in SENSORS:
         col = "p_" + s

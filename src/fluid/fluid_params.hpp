@@ -48,7 +48,11 @@ enum class PressureGradientForm {
   Corrected,
 };
 
-enum class PpePreconditioner { Jacobi, IncompleteCholesky };
+enum class PpePreconditioner {
+  Jacobi,              ///< diagonal, Eigen CG
+  IncompleteCholesky,  ///< Eigen::IncompleteCholesky (natural ordering), Eigen CG
+  BoomerAmg,           ///< one hypre BoomerAMG V-cycle per iteration, hypre PCG (ppe_amg_preconditioner.hpp)
+};
 
 inline PpeSource parse_ppe_source(std::string_view s) {
   if (s == "mixed") return PpeSource::Mixed;
@@ -78,7 +82,9 @@ inline PressureGradientForm parse_pressure_gradient_form(std::string_view s) {
 inline PpePreconditioner parse_ppe_preconditioner(std::string_view s) {
   if (s == "jacobi") return PpePreconditioner::Jacobi;
   if (s == "ic") return PpePreconditioner::IncompleteCholesky;
-  throw std::invalid_argument("unknown PPE preconditioner '" + std::string(s) + "' (expected \"jacobi\" or \"ic\")");
+  if (s == "amg") return PpePreconditioner::BoomerAmg;
+  throw std::invalid_argument("unknown PPE preconditioner '" + std::string(s) +
+                              "' (expected \"jacobi\", \"ic\" or \"amg\")");
 }
 
 struct FluidParams {
@@ -101,7 +107,7 @@ struct FluidParams {
   Real compressibility_1_pa = 1e-8;      ///< alpha_c: adds -alpha_c rho/dt^2 p_i to the PPE row [1/Pa]
   Real ppe_relative_tolerance = 1e-8;    ///< stop when |b - A p| <= tol |b|
   int ppe_max_iterations = 20000;        ///< safety limit; reaching it is non-convergence
-  PpePreconditioner preconditioner = PpePreconditioner::IncompleteCholesky;
+  PpePreconditioner preconditioner = PpePreconditioner::BoomerAmg;
   bool fail_on_ppe_nonconvergence = true;  ///< throw NumericalFailure instead of only reporting it
   bool clamp_negative_pressure = true;     ///< p < 0 -> 0 after the solve (same p for all forces)
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "fluid/ppe_solver.hpp"
 
+#include "fluid/ppe_amg_preconditioner.hpp"
+
+#include <chrono>
+
 // g++ 12 reports a -Wnull-dereference inside Eigen's sparse headers after inlining (Eigen's own code,
 // not reachable here: the matrices are always compressed); silence it for this file only.
 #pragma GCC diagnostic push
@@ -17,8 +21,10 @@ PpeSolveStats run_cg(Solver& cg, const Eigen::SparseMatrix<Real, Eigen::RowMajor
                      Real tol, int max_iterations, Eigen::VectorXd& p) {
   cg.setTolerance(tol);
   cg.setMaxIterations(max_iterations);
+  const auto t0 = std::chrono::steady_clock::now();
   cg.compute(A);
   PpeSolveStats s;
+  s.setup_s = std::chrono::duration<Real>(std::chrono::steady_clock::now() - t0).count();
   if (cg.info() != Eigen::Success) return s;  // preconditioner failed
   const Eigen::VectorXd guess = p;
   p = cg.solveWithGuess(b, guess);
@@ -37,6 +43,8 @@ PpeSolveStats solve_ppe(const Eigen::SparseMatrix<Real, Eigen::RowMajor, int>& A
   if (p.size() != b.size()) p = Eigen::VectorXd::Zero(b.size());
   if (b.size() == 0) return {0, 0, true};
   using Matrix = Eigen::SparseMatrix<Real, Eigen::RowMajor, int>;
+  if (preconditioner == PpePreconditioner::BoomerAmg)
+    return solve_ppe_boomer_amg(A, b, relative_tolerance, max_iterations, p);
   if (preconditioner == PpePreconditioner::Jacobi) {
     Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<Real>> cg;
     return run_cg(cg, A, b, relative_tolerance, max_iterations, p);

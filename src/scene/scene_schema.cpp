@@ -100,8 +100,11 @@ TableSchema<FluidSpec> fluid_keys() {
               integer<S>("ppe_max_iterations", &S::ppe_max_iterations, bounds::ge(1),
                          "Safety limit of CG iterations; reaching it is a non-convergence (exit code 3)."),
               choice<S>("preconditioner", &S::preconditioner,
-                        {{"jacobi", PpePreconditioner::Jacobi}, {"ic", PpePreconditioner::IncompleteCholesky}},
-                        "PPE preconditioner: jacobi or ic (incomplete Cholesky)."),
+                        {{"jacobi", PpePreconditioner::Jacobi},
+                         {"ic", PpePreconditioner::IncompleteCholesky},
+                         {"amg", PpePreconditioner::BoomerAmg}},
+                        "PPE preconditioner: amg (hypre BoomerAMG V-cycle in hypre PCG, default), ic (incomplete "
+                        "Cholesky, Eigen CG; needs no MPI) or jacobi."),
               boolean<S>("clamp_negative_pressure", &S::clamp_negative_pressure,
                          "Set negative pressures to 0 after the solve."),
               number<S>("surface_number_density_ratio", &S::surface_number_density_ratio, "", bounds::gt_le(0, 1),
