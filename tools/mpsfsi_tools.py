@@ -180,3 +180,83 @@ def observed_order(h, e):
         else:
             out.append(math.log(abs(e[k]) / abs(e[k + 1])) / math.log(h[k] / h[k + 1]))
     return out
+
+
+def richardson(v_coarse, v_fine, ratio, order=2.0):
+    """Richardson extrapolation of a quantity computed at spacings h and h / ratio, assuming its error
+    falls like h^order: v_fine + (v_fine - v_coarse) / (ratio^order - 1)."""
+    return v_fine + (v_fine - v_coarse) / (ratio ** order - 1)
+
+
+def static_deflection_report(case, res, ns, h, d_eb, d_t, names, args, png_name):
+    """Table, observed order, Richardson extrapolation, PNG and verdict of a static deflection study
+    (tools/validate_cantilever.py, tools/validate_clamped_plate.py). res[n]: run at h / l0 = n with
+    keys t, y, delta, settle, l0, particles, substeps, wall; d_eb / d_t: the thin-plate reference and
+    its shear-corrected value [m]; names: value, corr_column, corr_name, ref_label, corr_label,
+    quantity, title. Returns the exit code."""
+    print(f"case,h_over_l0,l0_m,particles_solid,substeps,wall_time_s,{names['value']}_mm,err_EB_pct,err_{names['corr_column']}_pct,settle")
+    for n in ns:
+        r = res[n]
+        print(f"{case},{n},{r['l0']:.5g},{r['particles']},{r['substeps']},{r['wall']:.1f},"
+              f"{1e3 * r['delta']:.5f},{100 * (r['delta'] / d_eb - 1):+.2f},{100 * (r['delta'] / d_t - 1):+.2f},"
+              f"{r['settle']:.1e}")
+    errs = [res[n]["delta"] / d_eb - 1 for n in ns]
+    errs_t = [res[n]["delta"] / d_t - 1 for n in ns]
+    orders = observed_order([h / n for n in ns], errs_t)
+    print(f"observed order of the error against {names['corr_name']}: " + ", ".join("n/a" if o is None else f"{o:.2f}" for o in orders))
+
+    extrapolated = None
+    if len(ns) >= 2:
+        extrapolated = richardson(res[ns[-2]]["delta"], res[ns[-1]]["delta"], ns[-1] / ns[-2])
+        print(f"extrapolated to l0 -> 0 (h/l0 = {ns[-2]}, {ns[-1]}): {1e3 * extrapolated:.5f} mm, "
+              f"err_EB {100 * (extrapolated / d_eb - 1):+.2f} %, vs shear-corrected {100 * (extrapolated / d_t - 1):+.2f} %")
+
+    if not args.no_plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.5))
+        for n in ns:
+            ax.plot(res[n]["t"], [-v * 1e3 for v in res[n]["y"]], lw=1.2, label=f"h/l0 = {n}")
+        ax.axhline(1e3 * d_eb, color="k", ls="--", lw=1, label=names["ref_label"])
+        ax.axhline(1e3 * d_t, color="k", ls=":", lw=1, label=names["corr_label"])
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"{names['quantity']} [mm]")
+        ax.set_title(names["title"], fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        l0s = [h / n for n in ns]
+        bx.loglog(l0s, [abs(e) for e in errs], "o-", label="|error| vs " + names["ref_label"])
+        bx.loglog(l0s, [abs(e) for e in errs_t], "s-", label="|error| vs " + names["corr_label"])
+        bx.loglog(l0s, [abs(errs_t[-1]) * (x / l0s[-1]) ** 2 for x in l0s], "k:", label="slope 2")
+        bx.axhline(args.tolerance, color="tab:red", ls="--", lw=0.8, label=f"{100 * args.tolerance:g} % target")
+        bx.set_xlabel("l0 [m]")
+        bx.set_ylabel(f"relative error of the {names['quantity']}")
+        bx.grid(alpha=0.3, which="both")
+        bx.legend(fontsize=8)
+        fig.tight_layout()
+        os.makedirs(args.out, exist_ok=True)
+        png = os.path.join(args.out, png_name)
+        fig.savefig(png, dpi=110)
+        print(f"plot: {png}")
+
+    ok = True
+    if args.criterion == "extrapolated":
+        if extrapolated is None:
+            fail("--criterion extrapolated needs two resolutions")
+        e = extrapolated / d_eb - 1
+        if abs(e) > args.tolerance:
+            print(f"FAIL: extrapolated error {100 * e:+.2f} % exceeds {100 * args.tolerance:g} %")
+            ok = False
+    elif abs(errs[-1]) > args.tolerance:
+        print(f"FAIL: error {100 * errs[-1]:+.2f} % at h/l0 = {ns[-1]} exceeds {100 * args.tolerance:g} %")
+        ok = False
+    if any(abs(b) >= abs(a) for a, b in zip(errs, errs[1:])):
+        print("FAIL: the error does not fall with l0")
+        ok = False
+    for n in ns:
+        if res[n]["settle"] > args.settle_tolerance:
+            print(f"FAIL: h/l0 = {n} has not settled (change {res[n]['settle']:.1e} over the last 10 %)")
+            ok = False
+    print("PASS" if ok else "FAIL")
+    return 0 if ok else 1

@@ -2,6 +2,7 @@
 #include "run/build_particles.hpp"
 
 #include "core/geometry.hpp"
+#include "solid/cantilever_mode.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -87,6 +88,13 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
       const Vec<Dim> u = to_vec<Dim>(body.velocity_m_s);
       auto vel = particles[particles.velocity];
       for (Index i = before; i < particles.size(); ++i) vel[i] = u;
+      if (body.initial_velocity == "cantilever_mode1") {
+        // First cantilever mode along x, transverse velocity along y (Gray et al. 2001).
+        const auto x = particles[particles.position];
+        for (Index i = before; i < particles.size(); ++i)
+          vel[i][1] += cantilever_mode1_velocity(x[i][0] - body.mode_clamp_x_m, body.mode_length_m,
+                                                 body.mode_tip_velocity_m_s);
+      }
     }
   }
   // Kinds contiguous, Morton order inside a kind (cell = 2 l0) for cache locality.

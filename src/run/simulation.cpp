@@ -15,6 +15,7 @@
 #include "run/probes.hpp"
 #include "run/progress.hpp"
 #include "run/run_statistics.hpp"
+#include "solid/elastic_solid.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +57,11 @@ class Simulation {
       fluid_ = std::make_unique<ProjectionFluid<Dim>>(particles_, params, scene_.particle_spacing_m);
       fluid_->initialize(search_, scene_.fluid->hydrostatic_initial_pressure);
     }
+    if (particles_.count(Kind::Solid) > 0) create_solid();
+    for (const ProbeSpec& p : scene_.probes)
+      if (p.quantity == ProbeSpec::Quantity::Displacement && !solid_)
+        throw std::invalid_argument(scene_.file + ":" + std::to_string(p.source_line) + ": probe '" + p.name +
+                                    "' samples displacement, but the scene has no solid body");
   }
 
   void run() {
@@ -65,6 +71,7 @@ class Simulation {
     probe_table_ = ProbeTable(probes_.columns());
     ProgressLine progress(scene_.end_time_s, options_.progress);
     stats_.start(particles_, particle_masses());
+    if (solid_) solid_initial_ = solid_->totals();
 
     sample_probes();
     write_output();
@@ -109,6 +116,7 @@ class Simulation {
     // Scenes without a fluid or solid model only advance time: no physics is run that the scene
     // does not declare.
     if (fluid_) record(fluid_->step(dt, search_));
+    if (solid_) record(solid_->advance(dt));
     time_s_ = schedule_.advance(time_s_, dt);
     ++step_;
     stats_.record_step(dt);
@@ -161,12 +169,124 @@ class Simulation {
     stats_.set_solver_line(line);
   }
 
+  /// The elastic solid of the scene's solid bodies, its constraints and loads (method.md §2).
+  void create_solid() {
+    SolidParams params = scene_.solid;
+    params.gravity_m_s2 = scene_.gravity_m_s2;
+    params.weight = parse_weight_function(scene_.mps.weight);
+    std::vector<std::optional<SolidMaterial>> materials(scene_.bodies.size());
+    for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+      if (scene_.bodies[b].kind != BodyKind::Solid) continue;
+      for (const MaterialSpec& m : scene_.materials)
+        if (m.name == scene_.bodies[b].material)
+          materials[b] = SolidMaterial{m.youngs_modulus_pa, m.poisson_ratio, m.density_kg_m3};
+    }
+    solid_ = std::make_unique<ElasticSolid<Dim>>(particles_, params, materials, scene_.particle_spacing_m);
+    solid_->initialize();
+    auto body_index = [&](const std::string& name) {
+      for (std::size_t b = 0; b < scene_.bodies.size(); ++b)
+        if (scene_.bodies[b].name == name) return static_cast<std::int32_t>(b);
+      return std::int32_t{-1};
+    };
+    auto region = [&](std::int32_t body, const Point& lo, const Point& hi) {
+      const Vec<Dim> a = to_vec<Dim>(lo), c = to_vec<Dim>(hi);
+      return [=](const Vec<Dim>& X, std::int32_t b) {
+        return b == body && (X.array() >= a.array()).all() && (X.array() <= c.array()).all();
+      };
+    };
+    auto none_selected = [&](const std::string& what, int line) {
+      return std::invalid_argument(scene_.file + ":" + std::to_string(line) + ": " + what +
+                                   " selects no particle: expected a region holding at least one particle of the body "
+                                   "(particles sit at (k + 1/2) l0)");
+    };
+    for (std::size_t c = 0; c < scene_.constraints.size(); ++c) {
+      const ConstraintSpec& cs = scene_.constraints[c];
+      const auto select = region(body_index(cs.body), cs.min_m, cs.max_m);
+      const Vec<Dim> v = to_vec<Dim>(cs.velocity_m_s);
+      const Index n = cs.type == ConstraintSpec::Type::Clamped
+                          ? solid_->clamp(select)
+                          : solid_->prescribe_velocity(select, [v](Real) { return v; });
+      if (n == 0) throw none_selected("constraint." + std::to_string(c), cs.source_line);
+    }
+    for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
+      const LoadSpec& ls = scene_.loads[l];
+      if (solid_->add_load(region(body_index(ls.body), ls.min_m, ls.max_m), to_vec<Dim>(ls.force_n), ls.ramp_time_s) == 0)
+        throw none_selected("load." + std::to_string(l), ls.source_line);
+    }
+  }
+
+  /// Sub-step statistics and the energy budget of the solid after one step.
+  void record(const SolidStepStats& st) {
+    solid_substeps_ += st.substeps;
+    stats_.record("solid_substeps", st.substeps);
+    stats_.record("solid_substep_dt_s", st.substep_dt_s);
+    stats_.record("solid_max_speed_m_s", st.max_speed_m_s);
+    stats_.record("solid_min_jacobian", st.min_jacobian);
+    stats_.add_time("solid", st.wall_s);
+    if (!(st.min_jacobian > 0)) {
+      FailureSite site{time_s_, step_, -1, -1, "solid", ""};
+      throw NumericalFailure(site, "inverted solid particle (det F = " + std::to_string(st.min_jacobian) + ")",
+                             "det F > 0 at every solid particle");
+    }
+    const SolidTotals<Dim> t = solid_->totals();
+    const Real e = t.mechanical_energy_j();
+    solid_energy_.add(e);
+    solid_balance_error_ = std::max(solid_balance_error_,
+                                    std::abs(e - solid_initial_.mechanical_energy_j() - t.external_work_j));
+    if (!fluid_) {
+      char line[160];
+      std::snprintf(line, sizeof line, "solid %d x %.2e s  |v|max %.3g m/s  E %.4g J", st.substeps, st.substep_dt_s,
+                    st.max_speed_m_s, e);
+      stats_.set_solver_line(line);
+    }
+  }
+
+  /// summary.json "solid": sub-steps, momentum and the energy budget (2D: per metre of span).
+  JsonValue solid_summary() const {
+    const SolidTotals<Dim> t = solid_->totals();
+    auto vec = [](const auto& v, int n) {
+      JsonValue a = JsonValue::array();
+      for (int d = 0; d < n; ++d) a.push_back(v[d]);
+      return a;
+    };
+    auto energy = [](const SolidTotals<Dim>& e) {
+      JsonValue o = JsonValue::object();
+      o.set("kinetic", e.kinetic_energy_j);
+      o.set("strain", e.strain_energy_j);
+      o.set("hourglass", e.hourglass_energy_j);
+      o.set("gravity", e.gravity_energy_j);
+      o.set("total", e.mechanical_energy_j());
+      return o;
+    };
+    JsonValue s = JsonValue::object();
+    s.set("substeps", solid_substeps_);
+    s.set("wave_speed_m_s", solid_->max_wave_speed_m_s());
+    s.set("linear_momentum_initial_kg_m_s", vec(solid_initial_.linear_momentum_kg_m_s, Dim));
+    s.set("linear_momentum_final_kg_m_s", vec(t.linear_momentum_kg_m_s, Dim));
+    if constexpr (Dim == 2) {
+      s.set("angular_momentum_initial_kg_m2_s", solid_initial_.angular_momentum_kg_m2_s[2]);
+      s.set("angular_momentum_final_kg_m2_s", t.angular_momentum_kg_m2_s[2]);
+      s.set("spin_angular_momentum_final_kg_m2_s", t.spin_angular_momentum_kg_m2_s);
+    } else {
+      s.set("angular_momentum_initial_kg_m2_s", vec(solid_initial_.angular_momentum_kg_m2_s, 3));
+      s.set("angular_momentum_final_kg_m2_s", vec(t.angular_momentum_kg_m2_s, 3));
+    }
+    s.set("energy_initial_J", energy(solid_initial_));
+    s.set("energy_final_J", energy(t));
+    s.set("external_work_J", t.external_work_j);
+    s.set("mechanical_energy_J", solid_energy_.json());
+    // max over steps of |E(t) - E(0) - W_ext(t)|: integrator error (+ damping losses when damped)
+    s.set("energy_balance_error_max_J", solid_balance_error_);
+    return s;
+  }
+
   void sample_probes() {
     const auto values = probes_.sample(particles_);
     probe_table_.add_row(time_s_, values);
   }
 
   void write_output() {
+    if (solid_) solid_->update_output_fields();
     if (scene_.output.vtk) vtk_->write(particles_, time_s_, step_);
     probe_table_.write_atomically(options_.out_dir / "probes.csv");
     write_summary("running", 0);
@@ -193,6 +313,7 @@ class Simulation {
     s.set("particle_spacing_m", scene_.particle_spacing_m);
     if (wall_s > 0) s.set("wall_time_s", wall_s);
     s.set("threads", thread_count());
+    if (solid_) s.set("solid", solid_summary());
     write_json_atomically(options_.out_dir / "summary.json", s);
   }
 
@@ -216,6 +337,11 @@ class Simulation {
   ParticleSystem<Dim> particles_;
   CellListSearch<Dim> search_;
   std::unique_ptr<ProjectionFluid<Dim>> fluid_;
+  std::unique_ptr<ElasticSolid<Dim>> solid_;
+  SolidTotals<Dim> solid_initial_;
+  RunningStat solid_energy_;
+  Real solid_balance_error_ = 0;
+  std::int64_t solid_substeps_ = 0;
   OutputSchedule schedule_;
   OutputSchedule probe_schedule_;
   OutputSchedule checkpoint_schedule_;

@@ -6,6 +6,7 @@
 
 #include "core/types.hpp"
 #include "fluid/fluid_params.hpp"
+#include "solid/solid_params.hpp"
 
 #include <array>
 #include <optional>
@@ -46,6 +47,13 @@ struct BodySpec {
   ShapeSpec shape;
   Point velocity_m_s{};  ///< initial velocity
   std::string material;  ///< solid material preset or name of a [material.NAME] table; empty for fluid/wall
+  /// Initial velocity field added to velocity_m_s: "uniform" (nothing added) or "cantilever_mode1"
+  /// (solid only: first bending mode of a cantilever clamped at x = mode_clamp_x_m, transverse along
+  /// y; solid/cantilever_mode.hpp, Gray, Monaghan & Swift 2001).
+  std::string initial_velocity = "uniform";
+  Real mode_clamp_x_m = 0;         ///< x of the clamp face (the mode is 0 for x <= this)
+  Real mode_length_m = 0;          ///< free length L of the cantilever
+  Real mode_tip_velocity_m_s = 0;  ///< transverse velocity of the tip (x = clamp + L), V_f c0 in Gray et al.
   int source_line = 0;   ///< line of the [[body]] header in the scene file, for messages
 
   friend bool operator==(const BodySpec&, const BodySpec&) = default;
@@ -110,6 +118,37 @@ struct MaterialSpec {
   friend bool operator==(const MaterialSpec&, const MaterialSpec&) = default;
 };
 
+/// Elastic solid model ([solid] table, optional: defaults apply to every scene with solid bodies).
+/// Gravity and the weight function come from [simulation] and [mps]; the run driver copies them in.
+struct SolidSpec : SolidParams {
+  friend bool operator==(const SolidSpec&, const SolidSpec&) = default;
+};
+
+/// A boundary condition on the particles of one solid body inside a box (reference positions).
+struct ConstraintSpec {
+  enum class Type { Clamped, PrescribedVelocity };
+  std::string body;      ///< name of a solid body
+  Type type = Type::Clamped;
+  Point min_m{};         ///< region: min_m <= X <= max_m (reference positions)
+  Point max_m{};
+  Point velocity_m_s{};  ///< prescribed_velocity only
+  int source_line = 0;
+
+  friend bool operator==(const ConstraintSpec&, const ConstraintSpec&) = default;
+};
+
+/// A load on the particles of one solid body inside a box: force_n shared equally among them.
+struct LoadSpec {
+  std::string body;      ///< name of a solid body
+  Point min_m{};         ///< region: min_m <= X <= max_m (reference positions)
+  Point max_m{};
+  Point force_n{};       ///< total force [N; 2D: N per metre of span]
+  Real ramp_time_s = 0;  ///< linear ramp from 0 (0: applied at once); every load shares one ramp
+  int source_line = 0;
+
+  friend bool operator==(const LoadSpec&, const LoadSpec&) = default;
+};
+
 struct Scene {
   std::string file;                 ///< path of the scene file (for messages)
   std::string name;
@@ -122,8 +161,11 @@ struct Scene {
   TimeStepSpec time_step;
   MpsSpec mps;
   std::optional<FluidSpec> fluid;
+  SolidSpec solid;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
+  std::vector<ConstraintSpec> constraints;
+  std::vector<LoadSpec> loads;
   std::vector<ProbeSpec> probes;
   OutputSpec output;
   std::string resolved_toml;        ///< the scene with every default filled in, as TOML text

@@ -47,8 +47,9 @@ const MaterialSpec* find_material(const Scene& scene, const std::string& name) {
 
 namespace {
 
-constexpr std::array<std::string_view, 9> kTables = {"simulation", "domain", "time_step", "mps",   "fluid",
-                                                     "material",   "body",   "probe",     "output"};
+constexpr std::array<std::string_view, 12> kTables = {"simulation", "domain", "time_step", "mps",        "fluid",
+                                                      "solid",      "material", "body",    "probe",      "constraint",
+                                                      "load",       "output"};
 
 // Axis-aligned box in `dimension` components (the rest unused).
 struct Box {
@@ -125,6 +126,8 @@ class Parser {
   Real l0_ = 0;
   std::vector<const toml::table*> body_tables_;
   std::vector<const toml::table*> probe_tables_;
+  std::vector<const toml::table*> constraint_tables_;
+  std::vector<const toml::table*> load_tables_;
 
   // ---- locations ----
   [[nodiscard]] SceneLocation locate(const toml::source_region& src, const std::string& path,
@@ -196,6 +199,7 @@ class Parser {
 
   // ---- whole-scene checks ----
   void check_scene(const Scene& scene, const toml::table& root) const;
+  void check_solid_regions(const Scene& scene) const;
   Box occupied_box(const BodySpec& b) const;
   Box inner_box(const BodySpec& b) const;
   void check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const;
@@ -437,7 +441,7 @@ Scene Parser::build(const toml::table& root) {
       fail_at(locate(key.source(), name), name,
               "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + name + "'" + suggestion(name, names));
     }
-    if (name == "body" || name == "probe") {
+    if (name == "body" || name == "probe" || name == "constraint" || name == "load") {
       const auto* a = node.as_array();
       const bool ok = a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_table(); });
       if (!ok) fail_value(node, name, "an array of tables: write each as [[" + name + "]]");
@@ -471,6 +475,7 @@ Scene Parser::build(const toml::table& root) {
     scene.fluid.emplace();
     apply_table(*t, schema_.fluid, *scene.fluid, "fluid.");
   }
+  if (const auto* t = root.get_as<toml::table>("solid")) apply_table(*t, schema_.solid, scene.solid, "solid.");
   if (const auto* t = root.get_as<toml::table>("output")) apply_table(*t, schema_.output, scene.output, "output.");
 
   if (const auto* mats = root.get_as<toml::table>("material")) {
@@ -518,6 +523,27 @@ Scene Parser::build(const toml::table& root) {
     }
   }
 
+  if (const auto* cs = root.get_as<toml::array>("constraint")) {
+    for (std::size_t i = 0; i < cs->size(); ++i) {
+      const toml::table& t = *cs->get(i)->as_table();
+      ConstraintSpec c;
+      apply_table(t, schema_.constraint, c, "constraint." + std::to_string(i) + ".");
+      c.source_line = static_cast<int>(t.source().begin.line);
+      scene.constraints.push_back(c);
+      constraint_tables_.push_back(&t);
+    }
+  }
+  if (const auto* ls = root.get_as<toml::array>("load")) {
+    for (std::size_t i = 0; i < ls->size(); ++i) {
+      const toml::table& t = *ls->get(i)->as_table();
+      LoadSpec l;
+      apply_table(t, schema_.load, l, "load." + std::to_string(i) + ".");
+      l.source_line = static_cast<int>(t.source().begin.line);
+      scene.loads.push_back(l);
+      load_tables_.push_back(&t);
+    }
+  }
+
   // Solid bodies take their material from a [material.NAME] table or a preset.
   const auto presets = material_presets();
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -542,6 +568,7 @@ Scene Parser::build(const toml::table& root) {
             [](const MaterialSpec& a, const MaterialSpec& b) { return a.name < b.name; });
 
   check_scene(scene, root);
+  check_solid_regions(scene);
   scene.resolved_toml = resolved_scene_toml(scene);
   return scene;
 }
@@ -789,6 +816,47 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) const {
   }
 }
 
+void Parser::check_solid_regions(const Scene& scene) const {
+  // [[constraint]] and [[load]]: the body exists and is solid, the region is a proper box.
+  const int dim = dim_;
+  auto check = [&](const std::string& table, std::size_t i, const toml::table& t, const std::string& body,
+                   const Point& lo, const Point& hi) {
+    const std::string path = table + "." + std::to_string(i);
+    const auto it = std::find_if(scene.bodies.begin(), scene.bodies.end(), [&](const BodySpec& b) { return b.name == body; });
+    std::vector<std::string> solids;
+    for (const auto& b : scene.bodies)
+      if (b.kind == BodyKind::Solid) solids.push_back("\"" + b.name + "\"");
+    const std::string e = solids.empty() ? "the name of a solid body (the scene has none)"
+                                         : "the name of a solid body (" + join(solids, ", ") + ")";
+    if (it == scene.bodies.end() || it->kind != BodyKind::Solid)
+      fail(node_or_table(t, "body"), path + ".body",
+           path + ".body = \"" + body + "\": " + (it == scene.bodies.end() ? "no such body" : "not a solid body") +
+               "; expected " + e,
+           e);
+    for (int a = 0; a < dim; ++a) {
+      if (!(lo[a] <= hi[a])) {
+        const std::string ex = "every component >= " + path + ".min_m = " + point_text(lo, dim);
+        fail(node_or_table(t, "max_m"), path + ".max_m", path + ".max_m = " + point_text(hi, dim) + ": expected " + ex, ex);
+      }
+    }
+  };
+  for (std::size_t i = 0; i < scene.constraints.size(); ++i) {
+    const ConstraintSpec& c = scene.constraints[i];
+    check("constraint", i, *constraint_tables_[i], c.body, c.min_m, c.max_m);
+  }
+  for (std::size_t i = 0; i < scene.loads.size(); ++i) {
+    const LoadSpec& l = scene.loads[i];
+    check("load", i, *load_tables_[i], l.body, l.min_m, l.max_m);
+    if (l.ramp_time_s != scene.loads[0].ramp_time_s) {
+      const std::string e = "the ramp time of load.0 (" + format_toml_value(KeyValue{scene.loads[0].ramp_time_s}) + ")";
+      fail(node_or_table(*load_tables_[i], "ramp_time_s"), "load." + std::to_string(i) + ".ramp_time_s",
+           "load." + std::to_string(i) + ".ramp_time_s = " + format_toml_value(KeyValue{l.ramp_time_s}) +
+               ": every load shares one ramp; expected " + e,
+           e);
+    }
+  }
+}
+
 // ---- resolved TOML ----------------------------------------------------------------------------------
 
 template <class S>
@@ -824,6 +892,12 @@ std::string resolved_scene_toml(const Scene& scene) {
     out << "\n[fluid]\n";
     emit_keys(out, schema.fluid, *scene.fluid, dim);
   }
+  // [solid] when a body is solid or the table changed a default (so the scene round-trips).
+  if (std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const BodySpec& b) { return b.kind == BodyKind::Solid; }) ||
+      !(scene.solid == SolidSpec{})) {
+    out << "\n[solid]\n";
+    emit_keys(out, schema.solid, scene.solid, dim);
+  }
   for (const auto& m : scene.materials) {
     out << "\n[material." << (is_bare_key(m.name) ? m.name : format_toml_value(KeyValue{m.name})) << "]\n";
     emit_keys(out, schema.material, m, dim);
@@ -835,6 +909,14 @@ std::string resolved_scene_toml(const Scene& scene) {
   for (const auto& p : scene.probes) {
     out << "\n[[probe]]\n";
     emit_keys(out, schema.probe, p, dim);
+  }
+  for (const auto& c : scene.constraints) {
+    out << "\n[[constraint]]\n";
+    emit_keys(out, schema.constraint, c, dim);
+  }
+  for (const auto& l : scene.loads) {
+    out << "\n[[load]]\n";
+    emit_keys(out, schema.load, l, dim);
   }
   out << "\n[output]\n";
   emit_keys(out, schema.output, scene.output, dim);

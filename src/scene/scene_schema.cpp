@@ -103,8 +103,7 @@ TableSchema<FluidSpec> fluid_keys() {
                         {{"jacobi", PpePreconditioner::Jacobi},
                          {"ic", PpePreconditioner::IncompleteCholesky},
                          {"amg", PpePreconditioner::BoomerAmg}},
-                        "PPE preconditioner: amg (hypre BoomerAMG V-cycle in hypre PCG, default), ic (incomplete "
-                        "Cholesky, Eigen CG; needs no MPI) or jacobi."),
+                        "PPE preconditioner: jacobi, ic (incomplete Cholesky) or amg (hypre BoomerAMG V-cycle)."),
               boolean<S>("clamp_negative_pressure", &S::clamp_negative_pressure,
                          "Set negative pressures to 0 after the solve."),
               number<S>("surface_number_density_ratio", &S::surface_number_density_ratio, "", bounds::gt_le(0, 1),
@@ -140,6 +139,26 @@ TableSchema<FluidSpec> fluid_keys() {
                         "(p_i + p_j, momentum-conserving), original, cmps."),
               number<S>("gc_min_rcond", &S::gc_min_rcond, "", bounds::gt_lt(0, 1),
                         "GC falls back to the plain gradient where the corrective matrix is worse conditioned."),
+          }};
+}
+
+// Solid developers: add [solid] keys here, one line each (and the field in SolidParams / SolidSpec).
+TableSchema<SolidSpec> solid_keys() {
+  using S = SolidSpec;
+  return {"solid", "Elastic solid model (total-Lagrangian St Venant-Kirchhoff, docs/solid.md); optional, its defaults apply to every solid body.",
+          {
+              choice<S>("plane_model", &S::plane_model,
+                        {{"plane_strain", PlaneModel::PlaneStrain}, {"plane_stress", PlaneModel::PlaneStress}},
+                        "2D closure: plane_strain (a section of a long body) or plane_stress (a thin plate in its plane).")
+                  .only_in_dimension(2),
+              number<S>("hourglass_coefficient", &S::hourglass_coefficient, "", bounds::ge(0),
+                        "alpha of the hourglass-control potential (Kondo et al. 2010); 0 switches it off."),
+              number<S>("time_step_safety", &S::time_step_safety, "", bounds::gt_le(0, 1),
+                        "C_s in dt_s = C_s l0 / (c_p + |v|max); measured stability limit about 1.15."),
+              number<S>("influence_radius_l0", &S::influence_radius_l0, "l0", bounds::gt_le(1.5, 8),
+                        "Radius of the reference neighbourhood of a solid particle, in units of l0."),
+              number<S>("damping_1_s", &S::damping_1_s, "1/s", bounds::ge(0),
+                        "Mass-proportional damping c (force -m c v), for static checks by dynamic relaxation; 0: none."),
           }};
 }
 
@@ -211,6 +230,21 @@ TableSchema<BodySpec> body_keys() {
                       "[material.NAME] table.")
                   .require()
                   .only_when("kind", {"solid"}),
+              text_choice<S>("initial_velocity", &S::initial_velocity, {"uniform", "cantilever_mode1"},
+                             "Initial velocity field added to velocity_m_s: uniform (none) or cantilever_mode1 (solid: "
+                             "first bending mode of a cantilever along x, transverse velocity along y; Gray et al. 2001).")
+                  .only_when("kind", {"solid"}),
+              number<S>("mode_clamp_x_m", &S::mode_clamp_x_m, "m", bounds::any(),
+                        "x of the clamp face of the cantilever mode (zero velocity for x <= it).")
+                  .require()
+                  .only_when("initial_velocity", {"cantilever_mode1"}),
+              number<S>("mode_length_m", &S::mode_length_m, "m", bounds::gt(0), "Free length L of the cantilever mode.")
+                  .require()
+                  .only_when("initial_velocity", {"cantilever_mode1"}),
+              number<S>("mode_tip_velocity_m_s", &S::mode_tip_velocity_m_s, "m/s", bounds::any(),
+                        "Transverse (y) velocity of the cantilever tip, V_f c0 in Gray et al. (2001).")
+                  .require()
+                  .only_when("initial_velocity", {"cantilever_mode1"}),
           }};
 }
 
@@ -227,7 +261,8 @@ TableSchema<ProbeSpec> probe_keys() {
                         "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
                         "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
                         "a surge front), force [N/m in 2D, N in 3D] (fluid pressure force on the body named by "
-                        "probe.body, one column per component), displacement (solid bodies).")
+                        "probe.body, one column per component), displacement [m] (mean x - X of the solid particles whose "
+                        "reference position lies within radius_m, one column per component).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
@@ -235,6 +270,38 @@ TableSchema<ProbeSpec> probe_keys() {
               text<S>("body", &S::body, "force: name of the wall or solid body the fluid pushes on.")
                   .require()
                   .only_when("quantity", {"force"}),
+          }};
+}
+
+TableSchema<ConstraintSpec> constraint_keys() {
+  using S = ConstraintSpec;
+  using T = ConstraintSpec::Type;
+  return {"constraint", "A boundary condition on the particles of a solid body whose reference position lies in a box.",
+          {
+              text<S>("body", &S::body, "Name of the solid body.").require(),
+              choice<S>("type", &S::type, {{"clamped", T::Clamped}, {"prescribed_velocity", T::PrescribedVelocity}},
+                        "clamped (x held at the reference position, v = 0) or prescribed_velocity (v = velocity_m_s).")
+                  .require(),
+              vector<S>("min_m", &S::min_m, "m", "Lower corner of the region (reference positions, inclusive).").require(),
+              vector<S>("max_m", &S::max_m, "m", "Upper corner of the region (inclusive).").require(),
+              vector<S>("velocity_m_s", &S::velocity_m_s, "m/s", "Velocity of the particles of the region.")
+                  .require()
+                  .only_when("type", {"prescribed_velocity"}),
+          }};
+}
+
+TableSchema<LoadSpec> load_keys() {
+  using S = LoadSpec;
+  return {"load", "A force on the particles of a solid body whose reference position lies in a box, shared equally among them.",
+          {
+              text<S>("body", &S::body, "Name of the solid body.").require(),
+              vector<S>("min_m", &S::min_m, "m", "Lower corner of the region (reference positions, inclusive).").require(),
+              vector<S>("max_m", &S::max_m, "m", "Upper corner of the region (inclusive).").require(),
+              vector<S>("force_n", &S::force_n, "N",
+                        "Total force on the region (2D: per metre of span, N/m), e.g. a tip load or q times the loaded length.")
+                  .require(),
+              number<S>("ramp_time_s", &S::ramp_time_s, "s", bounds::ge(0),
+                        "The load grows linearly from 0 over this time (0: at once); every load uses the same ramp."),
           }};
 }
 
@@ -257,8 +324,8 @@ TableSchema<OutputSpec> output_keys() {
 }  // namespace
 
 SceneSchema make_scene_schema() {
-  return {simulation_keys(), domain_keys(), time_step_keys(), mps_keys(), fluid_keys(),
-          material_keys(),   body_keys(),   probe_keys(),     output_keys()};
+  return {simulation_keys(), domain_keys(),  time_step_keys(),  mps_keys(),  fluid_keys(), solid_keys(),
+          material_keys(),   body_keys(),    probe_keys(),      constraint_keys(), load_keys(),  output_keys()};
 }
 
 std::vector<MaterialSpec> material_presets() {
@@ -493,9 +560,12 @@ std::string scene_schema_markdown() {
   markdown_rows(out, s.time_step, "time_step.");
   markdown_rows(out, s.mps, "mps.");
   markdown_rows(out, s.fluid, "fluid.");
+  markdown_rows(out, s.solid, "solid.");
   markdown_rows(out, s.material, "material.NAME.");
   markdown_rows(out, s.body, "body[].");
   markdown_rows(out, s.probe, "probe[].");
+  markdown_rows(out, s.constraint, "constraint[].");
+  markdown_rows(out, s.load, "load[].");
   markdown_rows(out, s.output, "output.");
   return out.str();
 }

@@ -132,9 +132,12 @@ struct SceneSchema {
   TableSchema<TimeStepSpec> time_step;
   TableSchema<MpsSpec> mps;
   TableSchema<FluidSpec> fluid;
+  TableSchema<SolidSpec> solid;
   TableSchema<MaterialSpec> material;  ///< each [material.NAME] table
   TableSchema<BodySpec> body;          ///< each [[body]]
   TableSchema<ProbeSpec> probe;        ///< each [[probe]]
+  TableSchema<ConstraintSpec> constraint;  ///< each [[constraint]]
+  TableSchema<LoadSpec> load;          ///< each [[load]]
   TableSchema<OutputSpec> output;
 };
 

@@ -58,3 +58,43 @@ add_test(NAME validation.dam_break_front_coarse
                  --set simulation.particle_spacing_m=0.0073 "--set=domain.min_m=[-0.03,-0.03]"
                  "--set=domain.max_m=[0.62,0.6]" --tolerance 0.4 --mps-tolerance 0.08 ${mpsfsi_plot_arg})
 set_tests_properties(validation.dam_break_front_coarse PROPERTIES LABELS validation TIMEOUT 300)
+
+# ---- elastic solid (docs/solid.md) ----------------------------------------------------------------
+# The three solid checks run at two coarse resolutions and test the value extrapolated to l0 -> 0
+# (Richardson, second order, from the two runs) against the theory with the issue's 3 % band, plus
+# the error falling with l0. The errors of the discretisation are second order in l0 (measured
+# orders 1.5-2.0), so the extrapolation is the coarse runs' best estimate of the converged answer;
+# the finest-resolution figures (3 % met at h / l0 = 20) are in docs/validation.md.
+
+# Oscillating plate (Gray et al. 2001), H / l0 = 5 and 10, 0.6 s (2.4 periods), plus H / l0 = 10
+# without hourglass control, one thread (about 20 s). Extrapolated period measured +1.5 % (the
+# Timoshenko beam, which includes shear and rotary inertia, is +0.7 % above Euler-Bernoulli);
+# amplitude -0.5 %; hourglass shift -0.29 % (< 1 %). Mixing up plane strain and plane stress moves
+# T by 8 %, a factor 2 in E by 41 %.
+add_test(NAME validation.oscillating_plate_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_oscillating_plate.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/oscillating_plate_coarse --threads 1
+                 --h-over-l0 5 10 --criterion extrapolated --tolerance 0.03 --amplitude-tolerance 0.03
+                 --hourglass-check ${mpsfsi_plot_arg})
+set_tests_properties(validation.oscillating_plate_coarse PROPERTIES LABELS validation TIMEOUT 300)
+
+# Cantilever under a tip load, h / l0 = 5 and 10, dynamic relaxation to 1.2 s, one thread (about
+# 5 s). Extrapolated tip deflection measured +0.85 % against P L^3 / (3 E I) (+0.07 % against
+# Timoshenko); plane strain instead of plane stress would give -9 %.
+add_test(NAME validation.cantilever_static_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_cantilever.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cantilever_static_coarse --threads 1
+                 --h-over-l0 5 10 --criterion extrapolated --tolerance 0.03 ${mpsfsi_plot_arg})
+set_tests_properties(validation.cantilever_static_coarse PROPERTIES LABELS validation TIMEOUT 300)
+
+# Clamped-clamped plate under a uniform load (L / h = 40), h / l0 = 5 and 10, dynamic relaxation to
+# 1.5 s, one thread (about 35 s). Extrapolated mid-span deflection measured +1.64 % against
+# q L^4 / (384 D) (+0.77 % against the shear-corrected value); a plane-stress D would give -9 %.
+add_test(NAME validation.clamped_plate_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_clamped_plate.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/clamped_plate_coarse --threads 1
+                 --h-over-l0 5 10 --criterion extrapolated --tolerance 0.03 ${mpsfsi_plot_arg})
+set_tests_properties(validation.clamped_plate_coarse PROPERTIES LABELS validation TIMEOUT 300)

@@ -22,6 +22,8 @@ Scene normalised(Scene s) {
   s.resolved_toml.clear();
   for (auto& b : s.bodies) b.source_line = 0;
   for (auto& p : s.probes) p.source_line = 0;
+  for (auto& c : s.constraints) c.source_line = 0;
+  for (auto& l : s.loads) l.source_line = 0;
   return s;
 }
 
@@ -257,7 +259,10 @@ TEST(SceneParser, MissingFileIsASceneError) {
 TEST(SceneParser, ResolvedTomlRoundTrips) {
   const std::vector<std::string> files = {good("minimal_2d.toml"), good("full_3d.toml"), good("polygon_walls_2d.toml"),
                                           kSource + "/examples/dam_break/scene.toml",
-                                          kSource + "/examples/hydrostatic_tank/scene.toml"};
+                                          kSource + "/examples/hydrostatic_tank/scene.toml",
+                                          kSource + "/examples/oscillating_plate/scene.toml",
+                                          kSource + "/examples/cantilever_static/scene.toml",
+                                          kSource + "/examples/clamped_plate/scene.toml"};
   for (const auto& f : files) {
     SCOPED_TRACE(f);
     const Scene a = parse_scene_file(f, {"simulation.end_time_s=0.123456789012345678"});
@@ -350,7 +355,8 @@ TEST(SceneSchema, QuantityKeysCarryTheirUnitInTheName) {
   const SceneSchema s = make_scene_schema();
   const std::vector<std::pair<std::string, std::string>> suffix = {
       {"m", "_m"}, {"s", "_s"}, {"m/s", "_m_s"}, {"m/s^2", "_m_s2"}, {"kg/m^3", "_kg_m3"},
-      {"Pa", "_pa"}, {"1/Pa", "_1_pa"}, {"m^2/s", "_m2_s"}, {"l0", "_l0"}};
+      {"Pa", "_pa"}, {"1/Pa", "_1_pa"}, {"m^2/s", "_m2_s"}, {"l0", "_l0"},
+      {"N", "_n"}, {"1/s", "_1_s"}};
   auto check = [&](const auto& table) {
     for (const auto& k : table.keys) {
       if (k.unit.empty()) continue;
@@ -373,4 +379,7 @@ TEST(SceneSchema, QuantityKeysCarryTheirUnitInTheName) {
   check(s.body);
   check(s.probe);
   check(s.output);
+  check(s.solid);
+  check(s.constraint);
+  check(s.load);
 }

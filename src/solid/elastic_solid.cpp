@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: MIT
+#include "solid/elastic_solid.hpp"
+
+#include "core/mps_operators.hpp"
+#include "core/parallel.hpp"
+#include "solid/deformation_gradient.hpp"
+#include "solid/hourglass_control.hpp"
+#include "solid/internal_force.hpp"
+#include "solid/stable_time_step.hpp"
+#include "solid/stvk_stress.hpp"
+#include "solid/velocity_gradient.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace mpsfsi {
+
+template <int Dim>
+ElasticSolid<Dim>::ElasticSolid(ParticleSystem<Dim>& particles, SolidParams params,
+                                std::vector<std::optional<SolidMaterial>> materials, Real l0)
+    : ps_(particles), params_(params), materials_(std::move(materials)), l0_(l0) {
+  params_.validate();
+  if (!(l0_ > 0)) throw std::invalid_argument("particle spacing must be > 0");
+  for (const auto& m : materials_) {
+    if (!m) continue;
+    max_wave_speed_ = std::max(max_wave_speed_, dilatational_wave_speed(*m, Dim, params_.plane_model));
+  }
+  const Weight w{params_.weight, params_.influence_radius_l0 * l0_};
+  n0_lattice_ = lattice_reference_density<Dim>(l0_, w).n0;
+  auto& f = ps_.fields();
+  const VecD zero = VecD::Zero();
+  const MatD zero_m = MatD::Zero();
+  reference_position_ = f.template add<VecD>(
+      {"solid_reference_position", "m", false, true, "solid: reference (t = 0) position X"}, zero);
+  external_force_ = f.template add<VecD>(
+      {"solid_external_force", "N", false, true, "solid: external (coupling) force, held fixed over the sub-steps"}, zero);
+  load_force_ = f.template add<VecD>({"solid_load_force", "N", false, false, "solid: applied load at full ramp"}, zero);
+  displacement_ = f.template add<VecD>({"displacement", "m", true, false, "solid: displacement x - X"}, zero);
+  cauchy_stress_ = f.template add<MatD>(
+      {"cauchy_stress", "Pa", true, false, "solid: Cauchy stress P F^T / det F (in-plane part in 2D)"}, zero_m);
+  von_mises_ = f.template add<Real>({"von_mises_stress", "Pa", true, false, "solid: von Mises stress"}, 0.0);
+  strain_ = f.template add<MatD>(
+      {"green_lagrange_strain", "1", true, false, "solid: Green-Lagrange strain (F^T F - I) / 2"}, zero_m);
+  if constexpr (Dim == 2) {
+    spin_ = f.template add<Spin>({"spin", "rad/s", true, false, "solid: spin (dv_y/dx - dv_x/dy) / 2"}, 0.0);
+  } else {
+    spin_ = f.template add<Spin>(
+        {"spin", "rad/s", true, false, "solid: spin, axial vector of the skew velocity gradient"}, Vec<3>::Zero());
+  }
+  constraint_ = f.template add<std::uint8_t>(
+      {"solid_constraint", "1", true, false, "solid: 0 free, else the index + 1 of its clamp / prescribed set"}, 0);
+}
+
+template <int Dim>
+const SolidMaterial& ElasticSolid<Dim>::material_of(std::int32_t body) const {
+  const auto b = static_cast<std::size_t>(body);
+  if (body < 0 || b >= materials_.size() || !materials_[b])
+    throw std::invalid_argument("solid particle of body " + std::to_string(body) + " has no material");
+  return *materials_[b];
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::initialize() {
+  const Range s = ps_.range(Kind::Solid);
+  auto X = ps_[reference_position_];
+  const auto x = ps_[ps_.position];
+  for (Index i = s.begin; i < s.end; ++i) X[i] = x[i];
+  build_local_data();
+  time_s_ = 0;
+  substeps_ = 0;
+  external_work_j_ = 0;
+  initialized_ = true;
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::build_local_data() {
+  const Range s = ps_.range(Kind::Solid);
+  const Weight w{params_.weight, params_.influence_radius_l0 * l0_};
+  ref_ = build_solid_reference<Dim>(ps_[reference_position_], ps_[ps_.body], ps_[ps_.id], s, l0_, w);
+  const Index n = s.size();
+  lame_.resize(n);
+  inv_mass_.resize(n);
+  kappa_volume_.resize(n);
+  work_.assign(n, 0.0);
+  F_.assign(n, MatD::Identity());
+  M_.assign(n, MatD::Zero());
+  internal_force_.assign(n, VecD::Zero());
+  const auto body = ps_[ps_.body];
+  for (Index k = 0; k < n; ++k) {
+    const SolidMaterial& m = material_of(body[s.begin + k]);
+    lame_[k] = lame_constants(m, Dim, params_.plane_model);
+    inv_mass_[k] = 1.0 / (m.density_kg_m3 * ref_.volume_m3);
+    kappa_volume_[k] = params_.hourglass_coefficient * m.youngs_modulus_pa / n0_lattice_ * ref_.volume_m3;
+  }
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::ensure_reference() {
+  if (!initialized_) throw std::logic_error("ElasticSolid: initialize() was not called");
+  const Range s = ps_.range(Kind::Solid);
+  bool same = s.begin == ref_.solid.begin && s.end == ref_.solid.end;
+  if (same) {
+    const auto id = ps_[ps_.id];
+    same = reduce_max(0, s.size(), [&](Index k) { return id[s.begin + k] == ref_.ids[k] ? 0.0 : 1.0; }, 0.0) == 0;
+  }
+  if (same) return;
+  for (Real wk : work_) external_work_j_ += wk;
+  build_local_data();  // the particles were reordered: rebuild from the reference positions
+}
+
+template <int Dim>
+Real ElasticSolid<Dim>::particle_mass(Index i) const {
+  return material_of(ps_[ps_.body][i]).density_kg_m3 * std::pow(l0_, Dim);
+}
+
+template <int Dim>
+Index ElasticSolid<Dim>::mark(const Selector& select, std::uint8_t value) {
+  if (!initialized_) throw std::logic_error("ElasticSolid: initialize() before adding constraints");
+  const Range s = ps_.range(Kind::Solid);
+  const auto X = ps_[reference_position_];
+  const auto body = ps_[ps_.body];
+  auto c = ps_[constraint_];
+  auto x = ps_[ps_.position];
+  auto v = ps_[ps_.velocity];
+  Index count = 0;
+  for (Index i = s.begin; i < s.end; ++i) {
+    if (!select(X[i], body[i])) continue;
+    c[i] = value;
+    ++count;
+    if (constraint_sets_[value - 1].type == SolidConstraint::Clamped) {
+      x[i] = X[i];
+      v[i] = VecD::Zero();
+    } else {
+      v[i] = constraint_sets_[value - 1].velocity(time_s_);
+    }
+  }
+  return count;
+}
+
+template <int Dim>
+Index ElasticSolid<Dim>::clamp(const Selector& select) {
+  if (constraint_sets_.size() >= 255) throw std::invalid_argument("at most 255 solid constraint sets");
+  constraint_sets_.push_back({SolidConstraint::Clamped, {}});
+  return mark(select, static_cast<std::uint8_t>(constraint_sets_.size()));
+}
+
+template <int Dim>
+Index ElasticSolid<Dim>::prescribe_velocity(const Selector& select, VelocityOfTime velocity) {
+  if (constraint_sets_.size() >= 255) throw std::invalid_argument("at most 255 solid constraint sets");
+  if (!velocity) throw std::invalid_argument("prescribe_velocity: no velocity function");
+  constraint_sets_.push_back({SolidConstraint::PrescribedVelocity, std::move(velocity)});
+  return mark(select, static_cast<std::uint8_t>(constraint_sets_.size()));
+}
+
+template <int Dim>
+Index ElasticSolid<Dim>::add_load(const Selector& select, const VecD& total_force_n, Real ramp_time_s) {
+  if (!initialized_) throw std::logic_error("ElasticSolid: initialize() before adding loads");
+  if (!(ramp_time_s >= 0)) throw std::invalid_argument("load ramp time must be >= 0");
+  if (have_load_ && ramp_time_s != load_ramp_s_)
+    throw std::invalid_argument("every solid load must have the same ramp time");
+  const Range s = ps_.range(Kind::Solid);
+  const auto X = ps_[reference_position_];
+  const auto body = ps_[ps_.body];
+  std::vector<Index> chosen;
+  for (Index i = s.begin; i < s.end; ++i)
+    if (select(X[i], body[i])) chosen.push_back(i);
+  if (chosen.empty()) return 0;
+  auto L = ps_[load_force_];
+  const VecD share = total_force_n / static_cast<Real>(chosen.size());
+  for (Index i : chosen) L[i] += share;
+  have_load_ = true;
+  load_ramp_s_ = ramp_time_s;
+  return static_cast<Index>(chosen.size());
+}
+
+template <int Dim>
+Real ElasticSolid<Dim>::stable_dt() const {
+  const Range s = ps_.range(Kind::Solid);
+  const auto v = ps_[ps_.velocity];
+  const Real vmax = reduce_max(s.begin, s.end, [&](Index i) { return v[i].norm(); }, 0.0);
+  if (max_wave_speed_ <= 0) return std::numeric_limits<Real>::infinity();
+  return solid_stable_dt(params_.time_step_safety, l0_, max_wave_speed_, vmax);
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::compute_internal_forces() {
+  const Index n = ref_.size();
+  const Index b = ref_.solid.begin;
+  const auto x = ps_[ps_.position];
+  const Real V = ref_.volume_m3;
+  // F_i, then M_i = V P_i A_i^-1 (per particle).
+  for_each_index(0, n, [&](Index k) {
+    const MatD F = reference_gradient<Dim>(ref_, x, k);
+    F_[k] = F;
+    M_[k] = internal_force_factor<Dim>(stvk_first_piola<Dim>(F, lame_[k]), ref_.A_inv[k], V);
+  });
+  // f_i = sum_j g_ij + h_ij (internal_force.hpp, hourglass_control.hpp); gather, no races.
+  const bool hourglass = params_.hourglass_coefficient > 0;
+  for_each_index(0, n, [&](Index k) {
+    const VecD xi = x[b + k];
+    const MatD& Mi = M_[k];
+    const MatD& Fi = F_[k];
+    const Real kVi = kappa_volume_[k];
+    VecD f = VecD::Zero();
+    for (std::size_t p = ref_.offsets[k]; p < ref_.offsets[k + 1]; ++p) {
+      const Index m = ref_.neighbors[p];
+      const VecD& Xij = ref_.X_ij[p];
+      const Real om = ref_.omega[p];
+      f += internal_pair_force<Dim>(Mi, M_[m], Xij, om);
+      if (hourglass) f += hourglass_pair_force<Dim>(Fi, F_[m], kVi, kappa_volume_[m], Xij, x[b + m] - xi, om);
+    }
+    internal_force_[k] = f;
+  });
+}
+
+template <int Dim>
+SolidStepStats ElasticSolid<Dim>::advance(Real dt) {
+  if (!(dt > 0)) throw std::invalid_argument("solid step must be > 0");
+  const Real stable = stable_dt();
+  const int n = std::max(1, static_cast<int>(std::ceil(dt / stable * (1 - 1e-12))));
+  return advance_substeps(n, dt / n);
+}
+
+template <int Dim>
+SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
+  const auto start = std::chrono::steady_clock::now();
+  if (n < 0 || !(h > 0)) throw std::invalid_argument("advance_substeps: need n >= 0 and dt > 0");
+  ensure_reference();
+  // Forces at the current positions: one evaluation per call on top of one per sub-step, so that
+  // positions or external forces changed between calls are always seen.
+  compute_internal_forces();
+  const Index N = ref_.size();
+  const Index b = ref_.solid.begin;
+  auto x = ps_[ps_.position];
+  auto v = ps_[ps_.velocity];
+  const auto X = ps_[reference_position_];
+  const auto fe = ps_[external_force_];
+  const auto fl = ps_[load_force_];
+  const auto con = ps_[constraint_];
+  VecD g;
+  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  const Real c = params_.damping_1_s;
+  auto ramp = [&](Real t) { return !have_load_ ? 0.0 : load_ramp_s_ > 0 ? std::min(1.0, t / load_ramp_s_) : 1.0; };
+  std::vector<VecD> v_half(constraint_sets_.size() + 1, VecD::Zero()), v_end(constraint_sets_.size() + 1, VecD::Zero());
+
+  for (int s = 0; s < n; ++s) {
+    const Real t0 = time_s_, th = t0 + 0.5 * h, t1 = t0 + h;
+    const Real r0 = ramp(t0), rh = ramp(th), r1 = ramp(t1);
+    for (std::size_t q = 0; q < constraint_sets_.size(); ++q) {
+      if (constraint_sets_[q].type != SolidConstraint::PrescribedVelocity) continue;
+      v_half[q + 1] = constraint_sets_[q].velocity(th);
+      v_end[q + 1] = constraint_sets_[q].velocity(t1);
+    }
+    // kick (dt/2) + drift (dt)
+    for_each_index(0, N, [&](Index k) {
+      const Index i = b + k;
+      const std::uint8_t cs = con[i];
+      if (cs == 0) {
+        const VecD a = (internal_force_[k] + fe[i] + r0 * fl[i]) * inv_mass_[k] + g - c * v[i];
+        v[i] += 0.5 * h * a;
+        const VecD dx = h * v[i];
+        work_[k] += (fe[i] + rh * fl[i]).dot(dx);
+        x[i] += dx;
+      } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
+        v[i] = VecD::Zero();
+        x[i] = X[i];
+      } else {
+        v[i] = v_half[cs];
+        x[i] += h * v[i];
+      }
+    });
+    time_s_ = t1;
+    compute_internal_forces();
+    // kick (dt/2); the damping term is taken at v^{n+1} (implicit, unconditionally stable)
+    for_each_index(0, N, [&](Index k) {
+      const Index i = b + k;
+      const std::uint8_t cs = con[i];
+      if (cs == 0) {
+        v[i] = (v[i] + 0.5 * h * ((internal_force_[k] + fe[i] + r1 * fl[i]) * inv_mass_[k] + g)) / (1 + 0.5 * h * c);
+      } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
+        v[i] = VecD::Zero();
+      } else {
+        v[i] = v_end[cs];
+      }
+    });
+    ++substeps_;
+  }
+
+  SolidStepStats st;
+  st.substeps = n;
+  st.substep_dt_s = h;
+  st.max_speed_m_s = reduce_max(b, b + N, [&](Index i) { return v[i].norm(); }, 0.0);
+  st.min_jacobian = -reduce_max(0, N, [&](Index k) { return -F_[k].determinant(); });
+  if (N == 0) st.min_jacobian = 1;
+  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return st;
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::update_output_fields() {
+  ensure_reference();
+  const Index N = ref_.size();
+  const Index b = ref_.solid.begin;
+  const auto x = ps_[ps_.position];
+  const auto v = ps_[ps_.velocity];
+  const auto X = ps_[reference_position_];
+  auto u = ps_[displacement_];
+  auto sigma = ps_[cauchy_stress_];
+  auto vm = ps_[von_mises_];
+  auto E = ps_[strain_];
+  auto w = ps_[spin_];
+  for_each_index(0, N, [&](Index k) {
+    const Index i = b + k;
+    const MatD F = reference_gradient<Dim>(ref_, x, k);
+    u[i] = x[i] - X[i];
+    E[i] = green_lagrange_strain<Dim>(F);
+    sigma[i] = cauchy_stress<Dim>(F, lame_[k]);
+    if constexpr (Dim == 2) {
+      vm[i] = von_mises_stress(sigma[i], out_of_plane_stress(F, lame_[k], params_.plane_model));
+    } else {
+      vm[i] = von_mises_stress(sigma[i]);
+    }
+    w[i] = spin_from_velocity_gradient(reference_gradient<Dim>(ref_, v, k), F);
+  });
+}
+
+template <int Dim>
+SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
+  SolidTotals<Dim> t;
+  const Index N = ref_.size();
+  const Index b = ref_.solid.begin;
+  const auto x = ps_[ps_.position];
+  const auto v = ps_[ps_.velocity];
+  const Real V = ref_.volume_m3;
+  VecD g;
+  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  // (momentum d, angular 3, kinetic, strain, hourglass, gravity) in one reduction
+  using Acc = Eigen::Matrix<Real, Dim + 7, 1>;
+  const Acc acc = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {
+    const Index i = b + k;
+    const Real m = 1.0 / inv_mass_[k];
+    Acc a = Acc::Zero();
+    a.template head<Dim>() = m * v[i];
+    Vec<3> r = Vec<3>::Zero(), p = Vec<3>::Zero();
+    r.template head<Dim>() = x[i];
+    p.template head<Dim>() = m * v[i];
+    a.template segment<3>(Dim) = r.cross(p);
+    a[Dim + 3] = 0.5 * m * v[i].squaredNorm();
+    const MatD F = reference_gradient<Dim>(ref_, x, k);
+    a[Dim + 4] = V * stvk_energy_density<Dim>(F, lame_[k]);
+    if (kappa_volume_[k] > 0) {
+      Real s = 0;
+      for (std::size_t q = ref_.offsets[k]; q < ref_.offsets[k + 1]; ++q)
+        s += ref_.omega[q] * hourglass_error<Dim>(F, ref_.X_ij[q], x[b + ref_.neighbors[q]] - x[i]).squaredNorm();
+      a[Dim + 5] = 0.5 * kappa_volume_[k] * s;
+    }
+    a[Dim + 6] = -m * g.dot(x[i]);
+    return a;
+  });
+  t.linear_momentum_kg_m_s = acc.template head<Dim>();
+  t.angular_momentum_kg_m2_s = acc.template segment<3>(Dim);
+  t.kinetic_energy_j = acc[Dim + 3];
+  t.strain_energy_j = acc[Dim + 4];
+  t.hourglass_energy_j = acc[Dim + 5];
+  t.gravity_energy_j = acc[Dim + 6];
+  t.external_work_j = external_work_j_;
+  for (Real wk : work_) t.external_work_j += wk;
+  if constexpr (Dim == 2) {
+    const auto w = ps_[spin_];
+    const Real I = l0_ * l0_ / 6;
+    t.spin_angular_momentum_kg_m2_s =
+        reduce_sum<Real>(0, N, 0.0, [&](Index k) { return I / inv_mass_[k] * w[b + k]; });
+  }
+  return t;
+}
+
+template class ElasticSolid<2>;
+template class ElasticSolid<3>;
+
+}  // namespace mpsfsi

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// The total-Lagrangian elastic solid (method.md §2; docs/solid.md): reference neighbours and shape
+// matrices (solid_reference.hpp), deformation gradient (deformation_gradient.hpp), St Venant-Kirchhoff
+// stress (stvk_stress.hpp), internal force from the strain energy (internal_force.hpp), hourglass
+// potential (hourglass_control.hpp), velocity Verlet sub-steps, clamped and prescribed-velocity
+// particle sets, applied loads and the external (coupling) force field.
+//
+// Usage (the time loop owns the particles):
+//   ElasticSolid<2> solid(particles, params, materials_by_body, l0);  // registers the solid fields
+//   solid.initialize();                     // the current positions become the reference (t = 0)
+//   solid.clamp([](const Vec<2>& X, int body) { return X.x() < 0; });
+//   while (t < t_end) {
+//     // the coupling writes particles[solid.external_force_field()] here (held fixed below)
+//     const SolidStepStats s = solid.advance(dt);   // ceil(dt / stable_dt()) equal sub-steps
+//   }
+//   solid.update_output_fields();            // displacement, stresses, strain, spin for output
+//
+// Velocity Verlet (kick-drift-kick, symplectic; Suzuki & Koshizuka 2008 use Stormer-Verlet):
+//   v^{n+1/2} = v^n + dt/2 a^n,  x^{n+1} = x^n + dt v^{n+1/2},  forces at x^{n+1},  v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+//   a = (f_int + f_HG + f_ext + r(t) f_load) / m + g - c v     (c: optional damping, implicit in the
+//   second half kick). A call of N sub-steps costs N + 1 force evaluations (the first one at the
+//   current positions, so that positions changed between calls are always seen). Clamped particles
+//   keep x = X, v = 0; prescribed ones move with v(t) (evaluated at the half step for the drift).
+//   Particles of one kind may be reordered between calls: the reference is rebuilt from the
+//   checkpointed field "solid_reference_position" when the ids of the solid range changed.
+#pragma once
+
+#include "core/particles.hpp"
+#include "core/types.hpp"
+#include "solid/elastic_constants.hpp"
+#include "solid/solid_params.hpp"
+#include "solid/solid_reference.hpp"
+
+#include <functional>
+#include <optional>
+#include <type_traits>
+#include <vector>
+
+namespace mpsfsi {
+
+struct SolidStepStats {
+  int substeps = 0;
+  Real substep_dt_s = 0;
+  Real max_speed_m_s = 0;     ///< max |v| over the solid after the step
+  Real min_jacobian = 1;      ///< min det F after the step (<= 0: an inverted particle)
+  Real wall_s = 0;            ///< wall-clock time of the call
+};
+
+/// Conserved and budget quantities of all solid particles (2D: per metre of span).
+template <int Dim>
+struct SolidTotals {
+  Vec<Dim> linear_momentum_kg_m_s = Vec<Dim>::Zero();  ///< sum m v
+  Vec<3> angular_momentum_kg_m2_s = Vec<3>::Zero();    ///< sum m x cross v about the origin (2D: z only)
+  Real spin_angular_momentum_kg_m2_s = 0;  ///< 2D: sum I_i spin_i, I_i = m l0^2 / 6 (informative, not conserved)
+  Real kinetic_energy_j = 0;     ///< sum m |v|^2 / 2
+  Real strain_energy_j = 0;      ///< sum V W(E)
+  Real hourglass_energy_j = 0;   ///< Phi_HG
+  Real gravity_energy_j = 0;     ///< -sum m g . x
+  Real external_work_j = 0;      ///< work done on the solid by loads and the external force since t = 0
+  [[nodiscard]] Real mechanical_energy_j() const {
+    return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j;
+  }
+};
+
+enum class SolidConstraint : std::uint8_t { Free = 0, Clamped = 1, PrescribedVelocity = 2 };
+
+template <int Dim>
+class ElasticSolid {
+ public:
+  using VecD = Vec<Dim>;
+  using MatD = Mat<Dim>;
+  using Spin = std::conditional_t<Dim == 2, Real, Vec<3>>;
+  /// Chooses particles by reference position [m] and body id.
+  using Selector = std::function<bool(const VecD& reference_position_m, std::int32_t body)>;
+  using VelocityOfTime = std::function<VecD(Real time_s)>;
+
+  /// materials[b]: the material of scene body b (nullopt for bodies that are not solid; every solid
+  /// particle's body must have one). Registers the solid fields (see docs/solid.md). Throws
+  /// std::invalid_argument for bad parameters or materials.
+  ElasticSolid(ParticleSystem<Dim>& particles, SolidParams params, std::vector<std::optional<SolidMaterial>> materials,
+               Real l0);
+
+  /// The current positions of the solid particles become the reference configuration X (t = 0).
+  /// Call once, with kinds sorted, after every solid particle was added (solid particles added later
+  /// are not supported; reordering is).
+  void initialize();
+
+  /// Particles chosen by `select` are held at x = X, v = 0. Returns how many were chosen.
+  Index clamp(const Selector& select);
+  /// Particles chosen by `select` move with v(t). Returns how many were chosen.
+  Index prescribe_velocity(const Selector& select, VelocityOfTime velocity);
+  /// A load: total_force_n [N; 2D: N per metre of span] shared equally by the particles chosen,
+  /// ramped linearly from 0 over ramp_time_s (0: at once). Loads add up; all share one ramp time
+  /// (std::invalid_argument otherwise). Returns how many were chosen.
+  Index add_load(const Selector& select, const VecD& total_force_n, Real ramp_time_s = 0);
+
+  /// dt_s = C_s l0 / (max c_p + max |v|) [s].
+  [[nodiscard]] Real stable_dt() const;
+  /// Advance by dt in n = ceil(dt / stable_dt()) equal sub-steps.
+  SolidStepStats advance(Real dt);
+  /// Advance by n sub-steps of dt_sub each, with the field external_force_field() held fixed
+  /// (n = 0 only evaluates F and the forces at the current positions).
+  SolidStepStats advance_substeps(int n, Real dt_sub);
+
+  /// Fill the output fields (displacement, Cauchy and von Mises stress, Green-Lagrange strain, spin)
+  /// from the current x and v.
+  void update_output_fields();
+  [[nodiscard]] SolidTotals<Dim> totals() const;
+
+  [[nodiscard]] FieldHandle<VecD> external_force_field() const { return external_force_; }
+  [[nodiscard]] FieldHandle<VecD> reference_position_field() const { return reference_position_; }
+  [[nodiscard]] FieldHandle<VecD> displacement_field() const { return displacement_; }
+  [[nodiscard]] FieldHandle<MatD> cauchy_stress_field() const { return cauchy_stress_; }
+  [[nodiscard]] FieldHandle<Real> von_mises_field() const { return von_mises_; }
+  [[nodiscard]] FieldHandle<MatD> strain_field() const { return strain_; }
+  [[nodiscard]] FieldHandle<Spin> spin_field() const { return spin_; }
+  [[nodiscard]] FieldHandle<std::uint8_t> constraint_field() const { return constraint_; }
+  [[nodiscard]] const SolidReference<Dim>& reference() const { return ref_; }
+  /// F of local solid particle k = i - range(Solid).begin at the last force evaluation (the end of
+  /// the last advance call).
+  [[nodiscard]] const std::vector<MatD>& deformation_gradients() const { return F_; }
+  [[nodiscard]] const SolidParams& params() const { return params_; }
+  [[nodiscard]] Real time() const { return time_s_; }
+  [[nodiscard]] std::int64_t substeps() const { return substeps_; }
+  /// m = rho l0^d of particle index i [kg; 2D: kg per metre of span].
+  [[nodiscard]] Real particle_mass(Index i) const;
+  [[nodiscard]] Real max_wave_speed_m_s() const { return max_wave_speed_; }
+
+ private:
+  struct ConstraintSet {
+    SolidConstraint type = SolidConstraint::Clamped;
+    VelocityOfTime velocity;
+  };
+  const SolidMaterial& material_of(std::int32_t body) const;
+  void build_local_data();
+  void ensure_reference();
+  void compute_internal_forces();
+  Index mark(const Selector& select, std::uint8_t value);
+
+  ParticleSystem<Dim>& ps_;
+  SolidParams params_;
+  std::vector<std::optional<SolidMaterial>> materials_;
+  Real l0_;
+  Real n0_lattice_ = 0;
+  Real max_wave_speed_ = 0;
+  bool initialized_ = false;
+  Real time_s_ = 0;
+  std::int64_t substeps_ = 0;
+  Real external_work_j_ = 0;
+
+  FieldHandle<VecD> reference_position_, external_force_, load_force_, displacement_;
+  FieldHandle<MatD> cauchy_stress_, strain_;
+  FieldHandle<Real> von_mises_;
+  FieldHandle<Spin> spin_;
+  FieldHandle<std::uint8_t> constraint_;
+  std::vector<ConstraintSet> constraint_sets_;  ///< constraint field value c > 0 -> constraint_sets_[c - 1]
+  bool have_load_ = false;
+  Real load_ramp_s_ = 0;  ///< every load shares one ramp time
+
+  SolidReference<Dim> ref_;
+  // per local particle (k = i - solid.begin)
+  std::vector<LameConstants> lame_;
+  std::vector<Real> inv_mass_, kappa_volume_, work_;
+  std::vector<MatD> F_, M_;
+  std::vector<VecD> internal_force_;
+};
+
+extern template class ElasticSolid<2>;
+extern template class ElasticSolid<3>;
+
+}  // namespace mpsfsi
