@@ -141,9 +141,11 @@ BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner
   if (wall_layers < 0 || dummy_layers < 0) throw std::invalid_argument("layer counts must be >= 0");
   const int layers = wall_layers + dummy_layers;
   // Per axis: the global lattice coordinates inside the inner box (layer 0, where the fluid fill
-  // lies too), then `layers` rows at l0/2, 3 l0/2, ... outside each face (layer 1, 2, ...). Each
-  // face places its own rows, so a face that falls on a lattice point (e.g. 1.61 m at l0 = 4 mm)
-  // still gets its full set of layers at l0/2 behind it.
+  // lies too), then `layers` more lattice coordinates beyond each end (layer 1, 2, ...). Every
+  // particle stays on the one global lattice, so the nearest fluid-wall distance is always l0; a
+  // face that does not fall on a lattice face (e.g. 1.61 m at l0 = 4 mm, 402.5 l0) is thereby
+  // snapped to the nearest lattice face at or inside it (the wall row's centre is l0/2 behind the
+  // effective face). Each face gets its full set of layers.
   struct Coordinate {
     Real x;
     int layer;
@@ -151,11 +153,11 @@ BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner
   std::array<std::vector<Coordinate>, 3> axis;
   for (int d = 0; d < Dim; ++d) {
     auto& c = axis[static_cast<std::size_t>(d)];
-    for (int k = layers; k >= 1; --k) c.push_back({inner_min[d] - (k - 0.5) * l0, k});
     const auto [first, last] = lattice_index_range(inner_min[d], inner_max[d], l0);
+    for (int k = layers; k >= 1; --k) c.push_back({lattice_coordinate(first - k, l0), k});
     for (long long k = first; k <= last; ++k) c.push_back({lattice_coordinate(k, l0), 0});
     if (!(open_top && d == Dim - 1))
-      for (int k = 1; k <= layers; ++k) c.push_back({inner_max[d] + (k - 0.5) * l0, k});
+      for (int k = 1; k <= layers; ++k) c.push_back({lattice_coordinate(last + k, l0), k});
   }
   if constexpr (Dim == 2) axis[2] = {{0, 0}};
   BoundaryLayers<Dim> out;

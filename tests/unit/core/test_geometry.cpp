@@ -69,23 +69,26 @@ TEST(Geometry, TankLayersGeometry2D) {
     for (auto& f : fluid) EXPECT_GT((w - f).norm(), 0.99 * l0);
 }
 
-// A face half-way between lattice points (1.61 m at l0 = 4 mm: 402.5 l0) still gets one wall and
-// two dummy layers at l0/2, 3 l0/2, 5 l0/2 behind it, and no fluid particle lies closer than l0/2.
-TEST(Geometry, TankFaceOnALatticePointKeepsAllLayers) {
+// A face that is not a lattice face (1.61 m at l0 = 4 mm is 402.5 l0: a lattice point) still gets
+// one wall and two dummy layers, all on the global lattice: the wall row is exactly l0 from the last
+// fluid column (1.606 -> 1.610), the dummies l0 further each, and nothing lies inside the box.
+TEST(Geometry, TankFaceOffTheLatticeKeepsAllLayersOnTheLattice) {
   const Real l0 = 0.004;
   const Vec<2> lo(0, 0), hi(1.61, 0.2);
   const auto t = tank_layers<2>(lo, hi, l0, 1, 2, true);
+  const auto fluid = fill_box<2>(lo, hi, l0);
+  Real last_fluid = 0;
+  for (const auto& f : fluid) last_fluid = std::max(last_fluid, f.x());
   auto count_at = [&](const std::vector<Vec<2>>& v, Real x) {
     return std::count_if(v.begin(), v.end(), [&](const Vec<2>& p) { return std::abs(p.x() - x) < 1e-9 && p.y() > 0; });
   };
-  EXPECT_EQ(count_at(t.wall, 1.61 + 0.5 * l0), 50);
-  EXPECT_EQ(count_at(t.dummy, 1.61 + 1.5 * l0), 50);
-  EXPECT_EQ(count_at(t.dummy, 1.61 + 2.5 * l0), 50);
-  for (const auto& p : t.wall) EXPECT_FALSE(p.x() > 0 && p.x() < 1.61 && p.y() > 0);
-  const auto fluid = fill_box<2>(lo, hi, l0);
+  EXPECT_EQ(count_at(t.wall, last_fluid + l0), 50);
+  EXPECT_EQ(count_at(t.dummy, last_fluid + 2 * l0), 50);
+  EXPECT_EQ(count_at(t.dummy, last_fluid + 3 * l0), 50);
   Real closest = 1;
-  for (const auto& f : fluid) closest = std::min(closest, 1.61 - f.x());
-  EXPECT_GT(closest, 0.49 * l0);
+  for (const auto& w : t.wall)
+    for (const auto& f : fluid) closest = std::min(closest, (w - f).norm());
+  EXPECT_NEAR(closest, l0, 1e-12);
 }
 
 TEST(Geometry, TankLayers3DAndPolygonBody) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace mpsfsi {
@@ -42,6 +43,25 @@ TEST(DynamicStabilisation, CloseFluidPairIsPushedApartSymmetricallyAndKeepsMomen
   EXPECT_NEAR((p.u[0] + p.u[1] - m0).norm(), 0.0, 1e-15);
   // The gap opens by (d - r)/n0 along the pair line.
   EXPECT_NEAR((p.x[1] - p.x[0]).norm() - r0, (0.95 * kL0 - r0) / kN0, 1e-15);
+}
+
+// Applied step after step to a resting pair, DS drives the gap towards d and never past it: after k
+// steps d - r = (d - r0)(1 - 1/n0)^k. Catches a wrong sign (the pair would close), a factor 2 (it
+// would overshoot d for n0 < 2) or a missing 1/dt (no motion at dt = 1e-3).
+TEST(DynamicStabilisation, RepeatedStepsDriveAPairTowardsTheDistanceWithoutOvershoot) {
+  Pair p = make_pair(Vec<2>(0.5 * kL0, 0), Vec<2>(0, 0), Vec<2>(0, 0));
+  const DynamicStabilisationParams dp{0.95 * kL0, kN0};
+  const Real d = 0.95 * kL0, r0 = 0.5 * kL0;
+  Real r = r0;
+  for (int k = 1; k <= 40; ++k) {
+    p.u = {Vec<2>(0, 0), Vec<2>(0, 0)};  // a resting pair each step: only DS moves it
+    apply_dynamic_stabilisation<2>(p.x, p.u, p.nl, Range{0, 2}, dp, kDt, p.du);
+    const Real rk = (p.x[1] - p.x[0]).norm();
+    EXPECT_GT(rk, r);
+    EXPECT_LE(rk, d);
+    r = rk;
+  }
+  EXPECT_NEAR(d - r, (d - r0) * std::pow(1 - 1 / kN0, 40), 1e-12);
 }
 
 TEST(DynamicStabilisation, PairsBeyondTheDistanceAreUntouched) {

@@ -114,7 +114,7 @@ void print(const char* name, const HydrostaticResult& r) {
 
 // rho g H at the floor, slope rho g, at rest: a factor 2 in the source, a sign error in the gradient or
 // a missing 1/rho would each miss these 1 % bands by far more. Defaults: mixed source, standard
-// Laplacian, GC gradient with dynamic stabilisation, IC. Measured (0.6 s): floor 0.998, slope 1.000,
+// Laplacian, GC gradient with dynamic stabilisation, AMG (hypre). Measured (0.6 s): floor 0.998, slope 1.000,
 // rms |u| 1.8e-3 m/s.
 TEST(Hydrostatic, DefaultModelGivesHydrostaticPressure) {
   const FluidParams params;
