@@ -24,7 +24,7 @@ endif()
 # (2.53). 0.1 in T (17 ms, 4 % of the arrival time) is twice the spread between the references:
 # the delta-SPH of De Courcy 2024 reaches 0.3 at the same height 0.05 earlier (2.48), and at the
 # lowest sensor 0.05 earlier too (2.38 against 2.43). A wrong gravity or length factor moves the
-# impact by more than 0.3. Measured (GC + DS defaults): +0.053 at this l0, +0.043 at l0 = 0.005;
+# impact by more than 0.3. Measured (GC + DS defaults): +0.030 at this l0, +0.043 at l0 = 0.005;
 # at l0 = 0.01 the impact is +0.13 to +0.17 late (too coarse for a 30 mm sensor: 3 l0).
 add_test(NAME validation.dam_break_pressure_coarse
          COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_wall_pressure.py
