@@ -129,6 +129,10 @@ Index ElasticSolid<Dim>::mark(const Selector& select, std::uint8_t value) {
   Index count = 0;
   for (Index i = s.begin; i < s.end; ++i) {
     if (!select(X[i], body[i])) continue;
+    if (c[i] != 0 && c[i] != value)
+      throw std::invalid_argument("a solid particle at reference position (" + std::to_string(X[i][0]) + ", " +
+                                  std::to_string(X[i][1]) + ") m lies in two constraint sets: expected regions that do "
+                                  "not overlap");
     c[i] = value;
     ++count;
     if (constraint_sets_[value - 1].type == SolidConstraint::Clamped) {
@@ -169,6 +173,11 @@ Index ElasticSolid<Dim>::add_load(const Selector& select, const VecD& total_forc
   for (Index i = s.begin; i < s.end; ++i)
     if (select(X[i], body[i])) chosen.push_back(i);
   if (chosen.empty()) return 0;
+  const auto c = ps_[constraint_];
+  for (Index i : chosen)
+    if (c[i] != 0)
+      throw std::invalid_argument("the load region includes clamped or prescribed-velocity particles, which feel no "
+                                  "load: expected a region of free particles only (the load would be partly lost)");
   auto L = ps_[load_force_];
   const VecD share = total_force_n / static_cast<Real>(chosen.size());
   for (Index i : chosen) L[i] += share;

@@ -106,6 +106,11 @@ TEST(SolidConservation, ClampedAndPrescribedSets) {
     }
   }
   EXPECT_NEAR(solid->time(), T, 1e-13 * T);  // n additions of dt
+  // Overlapping constraint regions and a load on constrained particles are input errors, not
+  // silent overrides: the second set would steal particles, the load would be partly lost.
+  EXPECT_THROW(solid->clamp([](const Vec<2>& R, std::int32_t) { return R.x() > 0.07; }), std::invalid_argument);
+  EXPECT_THROW(solid->add_load([](const Vec<2>& R, std::int32_t) { return R.x() < 0.03; }, Vec<2>(0, -1.0)),
+               std::invalid_argument);
 }
 
 // A load is shared equally by the particles chosen and ramped linearly in time.
