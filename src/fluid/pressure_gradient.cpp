@@ -35,12 +35,24 @@ void pressure_gradient_acceleration(std::span<const Vec<Dim>> x, const NeighborL
   const Real c = -Real(Dim) / (terms.n0 * terms.density_kg_m3);
   const Real c_gc = -1 / (terms.n0 * terms.density_kg_m3);
   for_each_index(fluid, [&](Index i) {
-    const bool corrected = terms.form == PressureGradientForm::Corrected && ok[i] != 0;
+    // Next to a coupled (solid) particle: symmetric sum over the other pairs, coupled pairs skipped.
+    bool touches_coupled = false;
+    if (!terms.coupled.empty())
+      for (const Index j : nl[i])
+        if (terms.coupled.contains(j) && (x[j] - x[i]).squaredNorm() < re2) {
+          touches_coupled = true;
+          break;
+        }
+    const bool corrected = !touches_coupled && terms.form == PressureGradientForm::Corrected && ok[i] != 0;
     Vec<Dim> s = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
       const Vec<Dim> rij = x[j] - x[i];
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
+      if (touches_coupled) {
+        if (!terms.coupled.contains(j)) s += ((p[i] + p[j]) * terms.weight.value(std::sqrt(r2)) / r2) * rij;
+        continue;
+      }
       Real diff;
       switch (terms.form) {
         case PressureGradientForm::Antisymmetric: diff = (p[i] + p[j]) - (p_hat[i] + p_hat[j]); break;

@@ -13,6 +13,13 @@
 // to the Koshizuka form where C_i is ill-conditioned. phat_i = min(p_i, p_j : r_ij < re).
 // The CMPS and symmetric-sum pair terms are symmetric in (i, j) and multiply r_ij, so the force of j
 // on i is exactly minus the force of i on j: fluid linear momentum is conserved to round-off.
+// Fluid-solid coupling (terms.coupled, docs/coupling.md): a fluid particle with a neighbour in the
+// `coupled` range (the elastic solid) takes the symmetric-sum form p_i + p_j for ALL its neighbours
+// (consistent for a linear p on a full neighbourhood, whatever the kinds), and the pairs with coupled
+// particles are skipped here: src/interface/coupling_force evaluates them once, adds them to this
+// acceleration and gives the solid the opposite force. (Mixing a difference form for fluid pairs
+// with the sum form for solid pairs would leave a spurious 2 p_i sum_solid r_ij w / r^2.) Empty
+// range (default): unchanged behaviour.
 // Caution, measured (docs/fluid.md): on a regular lattice the CMPS term is constant for a linear p,
 // so CMPS returns a zero gradient in a hydrostatic interior.
 #pragma once
@@ -32,6 +39,7 @@ struct PressureGradientTerms {
   PressureGradientForm form = PressureGradientForm::Antisymmetric;
   Real density_kg_m3 = 1000;
   Real gc_min_rcond = 0.2;
+  Range coupled{};  ///< particles whose pair terms with fluid the coupling supplies (empty: none)
 };
 
 /// accel[i] = -(1/rho) <grad p>_i for i in `fluid`. p_hat is scratch with one entry per particle.

@@ -317,10 +317,12 @@ void ProjectionFluid<Dim>::correct(Real dt) {
   auto x = ps_[ps_.position];
   auto u = ps_[ps_.velocity];
   const auto p = ps_[ps_.pressure];
-  const PressureGradientTerms terms{kernels_.gradient, reference_.gradient.n0, params_.gradient, params_.density_kg_m3,
-                                    params_.gc_min_rcond};
+  PressureGradientTerms terms{kernels_.gradient, reference_.gradient.n0, params_.gradient, params_.density_kg_m3,
+                              params_.gc_min_rcond};
+  if (pressure_coupling_) terms.coupled = ps_.range(Kind::Solid);  // fluid-solid pairs come from the hook
   pressure_gradient_acceleration<Dim>(std::span<const VecD>(x.data(), x.size()), nl_,
                                       std::span<const Real>(p.data(), p.size()), fluid_, terms, p_hat_, accel_);
+  if (pressure_coupling_) pressure_coupling_(dt, std::span<VecD>(accel_.data(), accel_.size()));
   apply_pressure_correction<Dim>(accel_, dt, fluid_, u, x);
 }
 

@@ -25,6 +25,8 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 namespace mpsfsi {
@@ -81,6 +83,15 @@ class ProjectionFluid {
   /// that of the last step but at least |g|.
   [[nodiscard]] Real stable_dt(const FluidTimeStepLimits& limits) const;
 
+  /// Fluid-solid coupling hook (src/interface/coupled_step.hpp, docs/coupling.md). When set, the
+  /// corrector leaves out every pair of a fluid particle with a Kind::Solid particle (and gives the
+  /// fluid particles next to the solid the symmetric-sum form, see pressure_gradient.hpp), then calls
+  /// add_acceleration(dt, accel) between the pressure gradient and the velocity/position update, with
+  /// the pressure of this step in the pressure field and the fluid at r*. accel has one entry per
+  /// particle; only fluid entries are used. An empty function removes the coupling.
+  using PressureCoupling = std::function<void(Real dt, std::span<VecD> accel)>;
+  void set_pressure_coupling(PressureCoupling add_acceleration) { pressure_coupling_ = std::move(add_acceleration); }
+
   [[nodiscard]] const FluidParams& params() const { return params_; }
   [[nodiscard]] const FluidKernels& kernels() const { return kernels_; }
   [[nodiscard]] const FluidReference& reference() const { return reference_; }
@@ -122,6 +133,7 @@ class ProjectionFluid {
   Real time_s_ = 0;
   std::int64_t steps_ = 0;
   Real last_max_acceleration_ = 0;
+  PressureCoupling pressure_coupling_;
 
   // per-step scratch (recomputed every step, so reordering between steps is harmless)
   NeighborList nl_;

@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
 #include "fluid/projection_fluid.hpp"
+#include "interface/coupled_step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/json_writer.hpp"
 #include "io/probe_writer.hpp"
@@ -58,6 +59,8 @@ class Simulation {
       fluid_->initialize(search_, scene_.fluid->hydrostatic_initial_pressure);
     }
     if (particles_.count(Kind::Solid) > 0) create_solid();
+    // Fluid and solid in one scene: the coupled step (src/interface, docs/coupling.md).
+    if (fluid_ && solid_) coupled_ = std::make_unique<CoupledStep<Dim>>(particles_, *fluid_, *solid_);
     for (const ProbeSpec& p : scene_.probes)
       if (p.quantity == ProbeSpec::Quantity::Displacement && !solid_)
         throw std::invalid_argument(scene_.file + ":" + std::to_string(p.source_line) + ": probe '" + p.name +
@@ -72,6 +75,7 @@ class Simulation {
     ProgressLine progress(scene_.end_time_s, options_.progress);
     stats_.start(particles_, particle_masses());
     if (solid_) solid_initial_ = solid_->totals();
+    if (coupled_) coupled_momentum_initial_ = coupled_->total_linear_momentum();
 
     sample_probes();
     write_output();
@@ -115,8 +119,15 @@ class Simulation {
   void advance(Real dt) {
     // Scenes without a fluid or solid model only advance time: no physics is run that the scene
     // does not declare.
-    if (fluid_) record(fluid_->step(dt, search_));
-    if (solid_) record(solid_->advance(dt));
+    if (coupled_) {
+      const CoupledStepStats<Dim> st = coupled_->advance(dt, search_);  // fluid, F_C, solid sub-cycles
+      record(st.fluid);
+      record(st.solid);
+      record(st);
+    } else {
+      if (fluid_) record(fluid_->step(dt, search_));
+      if (solid_) record(solid_->advance(dt));
+    }
     time_s_ = schedule_.advance(time_s_, dt);
     ++step_;
     stats_.record_step(dt);
@@ -241,6 +252,30 @@ class Simulation {
     }
   }
 
+  /// Interface figures of one coupled step.
+  void record(const CoupledStepStats<Dim>& st) {
+    stats_.record("coupling_pairs", st.coupling_pairs);
+    stats_.record("interface_rows", st.interface.interface_rows);
+    stats_.record("coupling_force_norm_n", st.coupling_force_n.norm());
+    stats_.record("interface_power_w", st.interface_power_w);
+  }
+
+  /// summary.json "coupling": sub-steps per fluid step, total momentum of fluid + solid and the
+  /// work of the fluid pressure on the solid (2D: per metre of span).
+  JsonValue coupling_summary() const {
+    auto vec = [](const Vec<Dim>& v) {
+      JsonValue a = JsonValue::array();
+      for (int d = 0; d < Dim; ++d) a.push_back(v[d]);
+      return a;
+    };
+    JsonValue s = JsonValue::object();
+    s.set("substeps_per_fluid_step", step_ > 0 ? static_cast<Real>(solid_substeps_) / static_cast<Real>(step_) : 0.0);
+    s.set("linear_momentum_initial_kg_m_s", vec(coupled_momentum_initial_));
+    s.set("linear_momentum_final_kg_m_s", vec(coupled_->total_linear_momentum()));
+    s.set("interface_work_J", coupled_->interface_work_j());
+    return s;
+  }
+
   /// summary.json "solid": sub-steps, momentum and the energy budget (2D: per metre of span).
   JsonValue solid_summary() const {
     const SolidTotals<Dim> t = solid_->totals();
@@ -314,6 +349,7 @@ class Simulation {
     if (wall_s > 0) s.set("wall_time_s", wall_s);
     s.set("threads", thread_count());
     if (solid_) s.set("solid", solid_summary());
+    if (coupled_) s.set("coupling", coupling_summary());
     write_json_atomically(options_.out_dir / "summary.json", s);
   }
 
@@ -342,6 +378,8 @@ class Simulation {
   RunningStat solid_energy_;
   Real solid_balance_error_ = 0;
   std::int64_t solid_substeps_ = 0;
+  std::unique_ptr<CoupledStep<Dim>> coupled_;  ///< after fluid_ and solid_: destroyed before them
+  Vec<Dim> coupled_momentum_initial_ = Vec<Dim>::Zero();
   OutputSchedule schedule_;
   OutputSchedule probe_schedule_;
   OutputSchedule checkpoint_schedule_;
