@@ -347,9 +347,12 @@ void ProjectionFluid<Dim>::finish_stats(Real dt, FluidStepStats& stats) {
       -reduce_max(fb, fe, [&](Index i) { return roles_[i] == PpeRole::Isolated ? -inf : -n[i] / n0; });
   stats.max_number_density_ratio = std::isfinite(max_ratio) ? max_ratio : 1;
   stats.min_number_density_ratio = std::isfinite(min_ratio) ? min_ratio : 1;
-  const Index inner = reduce_sum<Index>(fb, fe, Index{0}, [&](Index i) { return roles_[i] == PpeRole::Inner ? Index{1} : Index{0}; });
-  const Real inner_sum = reduce_sum<Real>(fb, fe, 0.0, [&](Index i) { return roles_[i] == PpeRole::Inner ? n[i] / n0 : 0.0; });
-  stats.mean_inner_number_density_ratio = inner > 0 ? inner_sum / static_cast<Real>(inner) : 1;
+  // (count, sum of n/n0) of the inner fluid in one reduction.
+  using CountSum = Eigen::Matrix<Real, 2, 1>;
+  const CountSum inner = reduce_sum<CountSum>(fb, fe, CountSum::Zero(), [&](Index i) -> CountSum {
+    return roles_[i] == PpeRole::Inner ? CountSum(1.0, n[i] / n0) : CountSum::Zero();
+  });
+  stats.mean_inner_number_density_ratio = inner[0] > 0 ? inner[1] / inner[0] : 1;
   auto role_out = ps_[role_field_];
   for_each_index(0, ps_.size(), [&](Index i) { role_out[i] = static_cast<std::uint8_t>(roles_[i]); });
 }

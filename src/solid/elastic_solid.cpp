@@ -303,7 +303,11 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
   st.substeps = n;
   st.substep_dt_s = h;
   st.max_speed_m_s = reduce_max(b, b + N, [&](Index i) { return v[i].norm(); }, 0.0);
-  st.min_jacobian = -reduce_max(0, N, [&](Index k) { return -F_[k].determinant(); });
+  // A non-finite det F counts as -inf (an inverted particle), so a NaN cannot hide behind max().
+  st.min_jacobian = -reduce_max(0, N, [&](Index k) {
+    const Real j = F_[k].determinant();
+    return std::isfinite(j) ? -j : std::numeric_limits<Real>::infinity();
+  });
   if (N == 0) st.min_jacobian = 1;
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return st;
