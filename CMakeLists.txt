@@ -18,6 +18,7 @@ endif()
 option(MPSFSI_BUILD_TESTS "Build the unit and validation tests" ON)
 option(MPSFSI_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(MPSFSI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(MPSFSI_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 
@@ -93,6 +94,9 @@ target_link_libraries(mpsfsi_app PRIVATE mpsfsi::mpsfsi CLI11::CLI11 mpsfsi_warn
 if(MPSFSI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MPSFSI_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(MPSFSI_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

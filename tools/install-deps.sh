@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libomp-dev
+  clang-14 libclang-rt-14-dev    # clang, libFuzzer and its sanitizer runtimes: tools/fuzz.sh, tools/tsan.sh
   libnanoflann-dev
   libhdf5-dev
   libvtk9-dev
