@@ -2,8 +2,9 @@
 // Lee et al. (2011) pair collision: only approaching pairs closer than alpha l0 react; for two fluid
 // particles the relative normal velocity drops by the factor (1 - k) and the pair momentum is exact;
 // a wall partner is not moved and removes k of the fluid particle's normal approach velocity.
-#include "core/brute_force_search.hpp"
 #include "fluid/particle_collision.hpp"
+
+#include "particle_pair.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,20 +13,8 @@
 namespace mpsfsi {
 namespace {
 
-struct Pair {
-  std::vector<Vec<2>> x, u, du;
-  NeighborList nl;
-};
-
-Pair make_pair(const Vec<2>& xb, const Vec<2>& ua, const Vec<2>& ub) {
-  Pair p;
-  p.x = {Vec<2>(0, 0), xb};
-  p.u = {ua, ub};
-  p.du.resize(2);
-  BruteForceSearch<2> s;
-  s.build(p.x, 1.0, p.nl);
-  return p;
-}
+using Pair = test::ParticlePair;
+using test::make_pair;
 
 TEST(Collision, ApproachingFluidPairLosesFractionKOfNormalVelocityAndKeepsMomentum) {
   Pair p = make_pair(Vec<2>(0.008, 0), Vec<2>(1.0, 0.3), Vec<2>(-0.5, 0.1));  // l0 = 0.01: r = 0.8 l0

@@ -2,8 +2,9 @@
 // Dynamic stabilisation (Tsuruta et al. 2013): a pair closer than d is pushed apart along its line by
 // du = (d - r)/(2 n0 dt) each (so the gap grows by (d - r)/n0 in one step), equal and opposite for two
 // fluid particles (momentum exact), one-sided against a wall partner, and nothing happens beyond d.
-#include "core/brute_force_search.hpp"
 #include "fluid/dynamic_stabilisation.hpp"
+
+#include "particle_pair.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,20 +14,8 @@
 namespace mpsfsi {
 namespace {
 
-struct Pair {
-  std::vector<Vec<2>> x, u, du;
-  NeighborList nl;
-};
-
-Pair make_pair(const Vec<2>& xb, const Vec<2>& ua, const Vec<2>& ub) {
-  Pair p;
-  p.x = {Vec<2>(0, 0), xb};
-  p.u = {ua, ub};
-  p.du.resize(2);
-  BruteForceSearch<2> s;
-  s.build(p.x, 1.0, p.nl);
-  return p;
-}
+using Pair = test::ParticlePair;
+using test::make_pair;
 
 constexpr Real kL0 = 0.01, kDt = 1e-3, kN0 = 6.5;
 
