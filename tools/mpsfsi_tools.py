@@ -188,6 +188,25 @@ def richardson(v_coarse, v_fine, ratio, order=2.0):
     return v_fine + (v_fine - v_coarse) / (ratio ** order - 1)
 
 
+def static_deflection_arguments(doc, example, out_name):
+    """Command line of a static deflection study (tools/validate_cantilever.py, validate_clamped_plate.py)."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--binary", default=DEFAULT_BINARY)
+    ap.add_argument("--scene", default=os.path.join(ROOT, "examples", example, "scene.toml"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "validation", out_name))
+    ap.add_argument("--set", action="append", default=[], help="scene override for every run")
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--existing", action="store_true", help="do not run; analyse the results already in --out")
+    ap.add_argument("--h-over-l0", type=int, nargs="+", default=[5, 10, 20], help="resolutions h / l0")
+    ap.add_argument("--tolerance", type=float, default=0.03, help="allowed |err_EB| at the finest resolution")
+    ap.add_argument("--settle-tolerance", type=float, default=1e-3, help="allowed relative change over the last 10 %%")
+    ap.add_argument("--criterion", choices=["finest", "extrapolated"], default="finest",
+                    help="which value --tolerance applies to")
+    ap.add_argument("--no-plot", action="store_true")
+    return ap.parse_args()
+
+
 def static_deflection_report(case, res, ns, h, d_eb, d_t, names, args, png_name):
     """Table, observed order, Richardson extrapolation, PNG and verdict of a static deflection study
     (tools/validate_cantilever.py, tools/validate_clamped_plate.py). res[n]: run at h / l0 = n with

@@ -18,7 +18,6 @@ two finest) is printed too. Exit code 0 when |err_EB| <= --tolerance at the fine
 with --criterion extrapolated, for the extrapolated value: the coarse CTest), |err_EB| falls with
 l0, and settle <= --settle-tolerance at every resolution.
 """
-import argparse
 import os
 import sys
 
@@ -27,20 +26,7 @@ import mpsfsi_tools as mt  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--binary", default=mt.DEFAULT_BINARY)
-    ap.add_argument("--scene", default=os.path.join(mt.ROOT, "examples", "clamped_plate", "scene.toml"))
-    ap.add_argument("--out", default=os.path.join(mt.ROOT, "out", "validation", "clamped_plate"))
-    ap.add_argument("--set", action="append", default=[], help="scene override for every run")
-    ap.add_argument("--threads", type=int, default=None)
-    ap.add_argument("--existing", action="store_true", help="do not run; analyse the results already in --out")
-    ap.add_argument("--h-over-l0", type=int, nargs="+", default=[5, 10, 20], help="resolutions h / l0")
-    ap.add_argument("--tolerance", type=float, default=0.03, help="allowed |err_EB| at the finest resolution")
-    ap.add_argument("--settle-tolerance", type=float, default=1e-3, help="allowed relative change over the last 10 %")
-    ap.add_argument("--criterion", choices=["finest", "extrapolated"], default="finest",
-                    help="which value --tolerance applies to")
-    ap.add_argument("--no-plot", action="store_true")
-    args = ap.parse_args()
+    args = mt.static_deflection_arguments(__doc__, "clamped_plate", "clamped_plate")
 
     scene = mt.load_scene(args.scene)
     val = lambda key, d=None: mt.scene_value(scene, args.set, key, d)  # noqa: E731

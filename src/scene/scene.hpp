@@ -173,4 +173,16 @@ struct Scene {
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 
+/// The same scene apart from where it came from: no file label, no source lines, no resolved text.
+/// Two parses of one scene written differently (e.g. a file and its resolved TOML) compare equal.
+inline Scene without_origin(Scene s) {
+  s.file.clear();
+  s.resolved_toml.clear();
+  for (auto& b : s.bodies) b.source_line = 0;
+  for (auto& p : s.probes) p.source_line = 0;
+  for (auto& c : s.constraints) c.source_line = 0;
+  for (auto& l : s.loads) l.source_line = 0;
+  return s;
+}
+
 }  // namespace mpsfsi

@@ -31,17 +31,6 @@ constexpr const char* kLabel = "fuzz.toml";
   std::abort();
 }
 
-// The same scene apart from where it came from (file label, source lines, resolved text).
-mpsfsi::Scene normalised(mpsfsi::Scene s) {
-  s.file.clear();
-  s.resolved_toml.clear();
-  for (auto& b : s.bodies) b.source_line = 0;
-  for (auto& p : s.probes) p.source_line = 0;
-  for (auto& c : s.constraints) c.source_line = 0;
-  for (auto& l : s.loads) l.source_line = 0;
-  return s;
-}
-
 std::vector<std::string> overrides_of(std::string_view text) {
   std::vector<std::string> out;
   constexpr std::string_view tag = "# set: ";
@@ -75,7 +64,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A valid scene: its resolved TOML must read back to the same scene.
   try {
     const mpsfsi::Scene again = mpsfsi::parse_scene_string(scene.resolved_toml, "resolved.toml");
-    if (!(normalised(again) == normalised(scene))) bug("resolved TOML reads back to a different Scene", scene.resolved_toml);
+    if (!(mpsfsi::without_origin(again) == mpsfsi::without_origin(scene)))
+      bug("resolved TOML reads back to a different Scene", scene.resolved_toml);
     if (again.resolved_toml != scene.resolved_toml)
       bug("resolved TOML is not a fixed point", scene.resolved_toml + "\n----\n" + again.resolved_toml);
   } catch (const mpsfsi::SceneError& e) {

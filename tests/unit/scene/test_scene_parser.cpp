@@ -16,17 +16,6 @@ namespace {
 const std::string kSource = MPSFSI_SOURCE_DIR;
 std::string good(const std::string& name) { return kSource + "/tests/unit/scene/good/" + name; }
 
-// Scenes compared for "the same scene": source lines and the file label may differ.
-Scene normalised(Scene s) {
-  s.file.clear();
-  s.resolved_toml.clear();
-  for (auto& b : s.bodies) b.source_line = 0;
-  for (auto& p : s.probes) p.source_line = 0;
-  for (auto& c : s.constraints) c.source_line = 0;
-  for (auto& l : s.loads) l.source_line = 0;
-  return s;
-}
-
 const MaterialSpec& material(const Scene& s, const std::string& name) {
   const MaterialSpec* m = find_material(s, name);
   if (!m) throw std::runtime_error("no material " + name);
@@ -267,7 +256,7 @@ TEST(SceneParser, ResolvedTomlRoundTrips) {
     SCOPED_TRACE(f);
     const Scene a = parse_scene_file(f, {"simulation.end_time_s=0.123456789012345678"});
     const Scene b = parse_scene_string(a.resolved_toml, "resolved.toml");
-    EXPECT_EQ(normalised(a), normalised(b));
+    EXPECT_EQ(without_origin(a), without_origin(b));
     EXPECT_EQ(a.resolved_toml, b.resolved_toml);
     EXPECT_DOUBLE_EQ(b.end_time_s, 0.123456789012345678);
   }
