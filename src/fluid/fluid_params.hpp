@@ -9,11 +9,29 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace mpsfsi {
+
+/// How the fluid pressure is found each step (docs/fluid.md §15).
+enum class PressureModel {
+  /// Projection MPS (Koshizuka & Oka 1996): the pressure Poisson equation, implicit.
+  Projection,
+  /// Weakly compressible MPS (Shakibaeinia & Jin 2010; method.md §6.1): the number density is
+  /// advanced by its continuity equation with a diffusive term, the pressure follows from the Tait
+  /// equation of state, explicit, with the acoustic step limit dt <= C_a l0 / (c0 + |u|max).
+  WeaklyCompressible,
+};
+
+inline PressureModel parse_pressure_model(std::string_view s) {
+  if (s == "projection") return PressureModel::Projection;
+  if (s == "weakly_compressible") return PressureModel::WeaklyCompressible;
+  throw std::invalid_argument("unknown pressure model '" + std::string(s) +
+                              "' (expected \"projection\" or \"weakly_compressible\")");
+}
 
 /// Right-hand side of the pressure Poisson equation.
 enum class PpeSource {
@@ -119,7 +137,15 @@ struct FluidParams {
   Real re_gradient_l0 = 2.1;        ///< pressure gradient, velocity divergence
   Real re_laplacian_l0 = 2.1;       ///< PPE matrix and viscous term
 
-  // ---- PPE ------------------------------------------------------------------------------------------
+  // ---- pressure model ------------------------------------------------------------------------------
+  PressureModel pressure_model = PressureModel::Projection;
+  // Weakly compressible model only (weakly_compressible.hpp):
+  Real sound_speed_m_s = 0;            ///< c0 of the equation of state (>= 10 |u|max); required by the model
+  Real eos_exponent = 7;               ///< gamma of Tait's equation; 1 gives the linear p = rho c0^2 (n - n0)/n0
+  Real number_density_diffusion = 0.1; ///< delta of the diffusive term delta c0 l0 <lap n> (0: none)
+  Real artificial_viscosity = 0.1;     ///< alpha: adds nu = alpha c0 l0 / (2 (d + 2)) to the viscosity (0: none)
+
+  // ---- PPE (projection model only) ------------------------------------------------------------------
   LaplacianForm laplacian = LaplacianForm::Standard;
   PpeSource source = PpeSource::Mixed;
   Real mixed_source_gamma = 0.01;        ///< gamma of the Tanaka-Masunaga source (0 < gamma <= 1)
@@ -161,6 +187,11 @@ struct FluidParams {
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("fluid parameters: " + what); };
     if (!(density_kg_m3 > 0)) bad("density_kg_m3 must be > 0");
+    if (pressure_model == PressureModel::WeaklyCompressible && !(sound_speed_m_s > 0 && std::isfinite(sound_speed_m_s)))
+      bad("the weakly compressible model needs sound_speed_m_s > 0 (about 10 x the largest flow speed)");
+    if (!(eos_exponent >= 1)) bad("eos_exponent must be >= 1");
+    if (!(number_density_diffusion >= 0)) bad("number_density_diffusion must be >= 0");
+    if (!(artificial_viscosity >= 0)) bad("artificial_viscosity must be >= 0");
     if (!(kinematic_viscosity_m2_s >= 0)) bad("kinematic_viscosity_m2_s must be >= 0");
     if (!(re_number_density_l0 > 1) || !(re_gradient_l0 > 1) || !(re_laplacian_l0 > 1))
       bad("kernel radii re/l0 must be > 1 (typical 2.1 - 4.0)");
@@ -197,6 +228,7 @@ struct FluidTimeStepLimits {
   Real courant_number = 0.2;       ///< dt <= C l0 / max|u|
   Real acceleration_factor = 0.25; ///< dt <= c sqrt(l0 / max|a|)
   Real viscous_factor = 0.1;       ///< dt <= f l0^2 / nu
+  Real acoustic_courant_number = 0.2;  ///< weakly compressible model: dt <= C_a l0 / (c0 + max|u|)
   Real max_dt_s = 1e-3;            ///< user cap
 };
 

@@ -11,6 +11,7 @@
 #include "fluid/ppe_source.hpp"
 #include "fluid/predictor.hpp"
 #include "fluid/pressure_gradient.hpp"
+#include "fluid/weakly_compressible.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -90,6 +91,15 @@ void ProjectionFluid<Dim>::initialize(NeighborSearch<Dim>& search, bool hydrosta
       std::fill(p.begin(), p.end(), Real{0});
     }
   }
+  if (params_.pressure_model == PressureModel::WeaklyCompressible) {
+    // The number density is the state of the weakly compressible model: start it where the
+    // equation of state gives the initial pressure (n0 at p = 0).
+    const EquationOfState eos = equation_of_state();
+    const auto p = ps_[ps_.pressure];
+    auto n = ps_[ps_.number_density];
+    const Range fl = ps_.range(Kind::Fluid);
+    for_each_index(fl.begin, fl.end, [&](Index i) { n[i] = eos.number_density(std::max(Real{0}, p[i])); });
+  }
   last_max_acceleration_ = params_.gravity<Dim>().norm();
   initialized_ = true;
 }
@@ -103,9 +113,24 @@ Real ProjectionFluid<Dim>::stable_dt(const FluidTimeStepLimits& limits) const {
   if (umax > 0) dt = std::min(dt, limits.courant_number * l0_ / umax);
   const Real amax = std::max(last_max_acceleration_, params_.gravity<Dim>().norm());
   if (amax > 0) dt = std::min(dt, limits.acceleration_factor * std::sqrt(l0_ / amax));
-  if (params_.kinematic_viscosity_m2_s > 0)
-    dt = std::min(dt, limits.viscous_factor * l0_ * l0_ / params_.kinematic_viscosity_m2_s);
+  const Real nu = viscosity_m2_s();
+  if (nu > 0) dt = std::min(dt, limits.viscous_factor * l0_ * l0_ / nu);
+  if (params_.pressure_model == PressureModel::WeaklyCompressible)
+    dt = std::min(dt, limits.acoustic_courant_number * l0_ / (params_.sound_speed_m_s + umax));
   return dt;
+}
+
+template <int Dim>
+Real ProjectionFluid<Dim>::viscosity_m2_s() const {
+  if (params_.pressure_model != PressureModel::WeaklyCompressible) return params_.kinematic_viscosity_m2_s;
+  // Monaghan's (1992) artificial viscosity alpha h c0 acts like nu = alpha h c0 / (2 (d + 2)); h -> l0.
+  return params_.kinematic_viscosity_m2_s + params_.artificial_viscosity * params_.sound_speed_m_s * l0_ / (2 * (Dim + 2));
+}
+
+template <int Dim>
+EquationOfState ProjectionFluid<Dim>::equation_of_state() const {
+  return EquationOfState{params_.density_kg_m3, params_.sound_speed_m_s, params_.eos_exponent,
+                         reference_.number_density.n0};
 }
 
 // ---- one step ----------------------------------------------------------------------------------------
@@ -124,10 +149,14 @@ FluidStepStats ProjectionFluid<Dim>::step(Real dt, NeighborSearch<Dim>& search) 
   predict(dt);                                     // u* = u^n + dt (nu lap u + g), r* = r^n + dt u*
   collide(dt, stats);                              // Lee et al. (2011) pairwise collision on u*, r*
   ensure_neighbors_cover_prediction(search, stats);  // rebuild at r* if a particle outran the skin
-  detect_free_surface(stats);                      // n*, N, NPCD at r* -> PPE roles
-  assemble_pressure_equation(dt, stats);           // source term and SPD matrix
-  solve_pressure_equation(stats);                  // PCG, warm start from p^n
-  finish_pressure(stats);                          // clamp p < 0, dummy pressure
+  if (params_.pressure_model == PressureModel::Projection) {
+    detect_free_surface(stats);                    // n*, N, NPCD at r* -> PPE roles
+    assemble_pressure_equation(dt, stats);         // source term and SPD matrix
+    solve_pressure_equation(stats);                // PCG, warm start from p^n
+    finish_pressure(stats);                        // clamp p < 0, dummy pressure
+  } else {
+    weakly_compressible_pressure(dt, stats);       // n^{n+1} by continuity + diffusion, p = EOS(n)
+  }
   correct(dt);                                     // pressure gradient -> u^{n+1}, r^{n+1}
   stabilise(dt, stats);                            // Tsuruta et al. (2013) dynamic stabilisation
   finish_stats(dt, stats);                         // diagnostics, ppe_role field
@@ -152,6 +181,10 @@ void ProjectionFluid<Dim>::begin_step() {
   resize_scratch(neighbor_count_, n);
   resize_scratch(fluid_nearby_, n);
   resize_scratch(roles_, n);
+  if (params_.pressure_model == PressureModel::WeaklyCompressible) {
+    resize_scratch(n_sum_, n);
+    resize_scratch(pressure_roles_, n);
+  }
   const auto x = ps_[ps_.position];
   const auto u = ps_[ps_.velocity];
   for_each_index(0, n, [&](Index i) {
@@ -187,7 +220,7 @@ void ProjectionFluid<Dim>::predict(Real dt) {
   const ViscousLaplacian<Dim> lap{kernels_.laplacian, reference_.laplacian.n0, reference_.laplacian.lambda0,
                                   params_.laplacian};
   predict_velocity<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()),
-                        std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, lap, params_.kinematic_viscosity_m2_s,
+                        std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, lap, viscosity_m2_s(),
                         params_.gravity<Dim>(), dt, fluid_, u);
   advance_positions<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()), std::span<const VecD>(u.data(), u.size()), dt,
                          fluid_, x);
@@ -311,6 +344,62 @@ void ProjectionFluid<Dim>::finish_pressure(FluidStepStats& stats) {
   const auto x = ps_[ps_.position];
   extrapolate_excluded_pressure<Dim>(std::span<const VecD>(x.data(), x.size()), nl_, roles, kernels_.gradient,
                                      params_.density_kg_m3, params_.gravity<Dim>(), params_.clamp_negative_pressure, p);
+}
+
+template <int Dim>
+void ProjectionFluid<Dim>::weakly_compressible_pressure(Real dt, FluidStepStats& stats) {
+  const auto xs = ps_[ps_.position];
+  const std::span<const VecD> x(xs.data(), xs.size());
+  // Roles as the projection model finds them (isolated fluid, interface rows for the coupling's
+  // counts, the "ppe_role" output), from the summation density at r* in scratch: n itself is state.
+  const NeighborhoodStats nb{n_sum_, neighbor_count_, centroid_deviation_, fluid_nearby_};
+  neighborhood_statistics<Dim>(x, nl_, kernels_.number_density, kernels_.laplacian.re, fluid_, end_non_dummy_, nb);
+  const SurfaceThresholds t{reference_.number_density.n0,
+                            reference_.number_density.neighbor_count,
+                            params_.surface_number_density_ratio,
+                            params_.surface_confirmation,
+                            params_.surface_neighbor_ratio,
+                            params_.surface_centroid_deviation_l0 * l0_,
+                            params_.isolated_neighbor_count};
+  classify_ppe_roles(fluid_, end_non_dummy_, ps_.size(), nb, t, roles_);
+  stats.surface_count = reduce_sum<Index>(fluid_.begin, fluid_.end, Index{0},
+                                          [&](Index i) { return roles_[i] == PpeRole::Surface ? Index{1} : Index{0}; });
+  stats.isolated_count = reduce_sum<Index>(fluid_.begin, fluid_.end, Index{0},
+                                           [&](Index i) { return roles_[i] == PpeRole::Isolated ? Index{1} : Index{0}; });
+
+  PhaseTimer timer(stats.timings.ppe_assembly_s);  // the profile's "pressure" part for this model
+  const auto us = ps_[ps_.velocity];
+  auto n = ps_[ps_.number_density];
+  const Real n0 = reference_.number_density.n0;
+  const std::span<const PpeRole> roles(roles_.data(), roles_.size());
+  number_density_rate<Dim>(x, std::span<const VecD>(us.data(), us.size()), nl_, kernels_.number_density,
+                           fluid_.end, dndt_star_, fluid_);
+  const Real kappa = params_.number_density_diffusion * params_.sound_speed_m_s * l0_;
+  number_density_diffusion<Dim>(x, nl_, std::span<const Real>(n.data(), n.size()), roles, fluid_, kernels_.laplacian,
+                                n0, reference_.laplacian.n0, reference_.laplacian.lambda0,
+                                kappa, params_.gravity<Dim>(), params_.sound_speed_m_s, divergence_);
+  const EquationOfState eos = equation_of_state();
+  auto p = ps_[ps_.pressure];
+  for_each_index(fluid_.begin, fluid_.end, [&](Index i) {
+    if (roles_[i] == PpeRole::Isolated) {
+      n[i] = n0;  // a lone droplet carries no pressure and rejoins at rest density
+      p[i] = 0;
+      return;
+    }
+    n[i] += dt * (dndt_star_[i] + divergence_[i]);
+    p[i] = eos.pressure(n[i]);
+  });
+  for (Index i = fluid_.begin; i < fluid_.end; ++i)
+    if (!std::isfinite(n[i]) || !(n[i] > 0)) fail("the number density left (0, inf) in the continuity update", "0 < n < inf", i);
+  // Every non-fluid particle takes the fluid's pressure by hydrostatic extrapolation.
+  for_each_index(0, ps_.size(), [&](Index i) {
+    pressure_roles_[i] = fluid_.contains(i) ? (roles_[i] == PpeRole::Isolated ? PpeRole::Isolated : PpeRole::Inner)
+                                            : PpeRole::Excluded;
+  });
+  const std::span<const PpeRole> pr(pressure_roles_.data(), pressure_roles_.size());
+  if (params_.clamp_negative_pressure) stats.clamped_count = clamp_negative_pressure(pr, p);
+  extrapolate_excluded_pressure<Dim>(x, nl_, pr, kernels_.gradient, params_.density_kg_m3, params_.gravity<Dim>(),
+                                     params_.clamp_negative_pressure, p);
 }
 
 template <int Dim>

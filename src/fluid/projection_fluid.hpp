@@ -21,6 +21,7 @@
 #include "fluid/fluid_reference.hpp"
 #include "fluid/ppe_assembly.hpp"
 #include "fluid/ppe_role.hpp"
+#include "fluid/weakly_compressible.hpp"
 
 #include <Eigen/Core>
 
@@ -96,6 +97,11 @@ class ProjectionFluid {
   [[nodiscard]] const FluidKernels& kernels() const { return kernels_; }
   [[nodiscard]] const FluidReference& reference() const { return reference_; }
   [[nodiscard]] Real particle_spacing() const { return l0_; }
+  /// Tait's equation of state of the weakly compressible model (n0 of the number-density kernel).
+  [[nodiscard]] EquationOfState equation_of_state() const;
+  /// Kinematic viscosity of the viscous term [m^2/s]: nu, plus for the weakly compressible model the
+  /// artificial viscosity alpha c0 l0 / (2 (d + 2)) that damps its acoustic noise.
+  [[nodiscard]] Real viscosity_m2_s() const;
   /// m = rho l0^d [kg] (per unit depth in 2D).
   [[nodiscard]] Real particle_mass() const;
   [[nodiscard]] FieldHandle<std::uint8_t> ppe_role_field() const { return role_field_; }
@@ -127,6 +133,7 @@ class ProjectionFluid {
   void assemble_pressure_equation(Real dt, FluidStepStats& stats);
   void solve_pressure_equation(FluidStepStats& stats);
   void finish_pressure(FluidStepStats& stats);
+  void weakly_compressible_pressure(Real dt, FluidStepStats& stats);
   void correct(Real dt);
   void stabilise(Real dt, FluidStepStats& stats);
   void finish_stats(Real dt, FluidStepStats& stats);
@@ -155,6 +162,8 @@ class ProjectionFluid {
   std::vector<Real> n_k_, dndt_k_, dndt_star_, divergence_, source_, p_hat_, centroid_deviation_;
   std::vector<std::int32_t> neighbor_count_;
   std::vector<std::uint8_t> fluid_nearby_;
+  std::vector<Real> n_sum_;                ///< weakly compressible: summation density at r* (roles only)
+  std::vector<PpeRole> pressure_roles_;    ///< weakly compressible: fluid roles, everything else Excluded
   std::vector<PpeRole> roles_;  ///< copied to the "ppe_role" field at the end of the step
   PpeSystem ppe_;
   Eigen::VectorXd p_unknowns_;

@@ -144,6 +144,7 @@ class Simulation {
       FluidTimeStepLimits limits;
       limits.courant_number = scene_.time_step.courant_number;
       limits.acceleration_factor = scene_.time_step.acceleration_factor;
+      limits.acoustic_courant_number = scene_.time_step.acoustic_courant_number;
       limits.max_dt_s = scene_.time_step.max_dt_s;
       dt = std::min(dt, fluid_->stable_dt(limits));
       if (scene_.time_step.reference_speed_m_s > 0)

@@ -105,6 +105,7 @@ struct OutputSpec {
 struct TimeStepSpec {
   Real courant_number = 0.2;         ///< C in dt <= C l0 / |u|max
   Real acceleration_factor = 0.25;   ///< c in dt <= c sqrt(l0 / |a|max)
+  Real acoustic_courant_number = 0.2;  ///< weakly compressible fluid: C_a in dt <= C_a l0 / (c0 + |u|max)
   Real max_dt_s = 1e-3;              ///< user cap on the step
   Real initial_dt_s = 0;             ///< 0: derived from gravity and the cap
   /// U in dt <= C l0 / max(|u|max, U): a speed the flow reaches but the start does not show (0: none).

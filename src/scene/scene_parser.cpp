@@ -475,6 +475,20 @@ Scene Parser::build(const toml::table& root) {
   if (const auto* t = root.get_as<toml::table>("fluid")) {
     scene.fluid.emplace();
     apply_table(*t, schema_.fluid, *scene.fluid, "fluid.");
+    // The weakly compressible model's default gradient is Koshizuka & Oka's repulsive p_j - phat_i:
+    // with gc (p_j - p_i, no pair repulsion) the still tank blows up within 0.1 s; the symmetric sum
+    // holds but leaves the pressure 7-15 % below hydrostatic (docs/fluid.md §15). An explicit
+    // pressure_gradient stays.
+    if (scene.fluid->pressure_model == PressureModel::WeaklyCompressible && !t->get("pressure_gradient"))
+      scene.fluid->gradient = PressureGradientForm::Original;
+    if (scene.fluid->pressure_model == PressureModel::WeaklyCompressible && !(scene.fluid->sound_speed_m_s > 0)) {
+      const toml::node* c = t->get("sound_speed_m_s");
+      const toml::node* m = t->get("pressure_model");
+      const std::string e = "a number > 0 [m/s], about 10 x the largest flow speed";
+      fail_at(locate(c ? c->source() : (m ? m->source() : t->source()), "fluid.sound_speed_m_s", "fluid"),
+              "fluid.sound_speed_m_s",
+              "fluid.pressure_model = \"weakly_compressible\" needs fluid.sound_speed_m_s: expected " + e, e);
+    }
   }
   if (const auto* t = root.get_as<toml::table>("solid")) apply_table(*t, schema_.solid, scene.solid, "solid.");
   if (const auto* t = root.get_as<toml::table>("coupling")) apply_table(*t, schema_.coupling, scene.coupling, "coupling.");

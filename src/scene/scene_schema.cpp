@@ -53,6 +53,8 @@ TableSchema<TimeStepSpec> time_step_keys() {
                         "Courant number C in dt <= C l0 / |u|max."),
               number<S>("acceleration_factor", &S::acceleration_factor, "", bounds::gt_le(0, 1),
                         "Factor c in dt <= c sqrt(l0 / |a|max)."),
+              number<S>("acoustic_courant_number", &S::acoustic_courant_number, "", bounds::gt_le(0, 1),
+                        "Weakly compressible fluid only: C_a in dt <= C_a l0 / (c0 + |u|max)."),
               number<S>("max_dt_s", &S::max_dt_s, "s", bounds::gt(0), "Upper bound on the time step."),
               number<S>("initial_dt_s", &S::initial_dt_s, "s", bounds::ge(0),
                         "First time step; 0 derives it from gravity and max_dt_s."),
@@ -87,6 +89,24 @@ TableSchema<FluidSpec> fluid_keys() {
                         "Reference density rho0 of the fluid."),
               number<S>("kinematic_viscosity_m2_s", &S::kinematic_viscosity_m2_s, "m^2/s", bounds::ge(0),
                         "Kinematic viscosity nu (water at 20 C: 1e-6); 0 switches the viscous term off."),
+              choice<S>("pressure_model", &S::pressure_model,
+                        {{"projection", PressureModel::Projection},
+                         {"weakly_compressible", PressureModel::WeaklyCompressible}},
+                        "How the pressure is found: projection (pressure Poisson equation, implicit) or "
+                        "weakly_compressible (number-density continuity + Tait equation of state, explicit; needs "
+                        "sound_speed_m_s)."),
+              number<S>("sound_speed_m_s", &S::sound_speed_m_s, "m/s", bounds::ge(0),
+                        "Weakly compressible model: speed of sound c0 of the equation of state, at least 10 x the "
+                        "largest flow speed (required by that model)."),
+              number<S>("eos_exponent", &S::eos_exponent, "", bounds::ge(1),
+                        "Weakly compressible model: gamma of Tait's equation p = (rho c0^2/gamma)((n/n0)^gamma - 1); "
+                        "1 is the linear law."),
+              number<S>("number_density_diffusion", &S::number_density_diffusion, "", bounds::ge(0),
+                        "Weakly compressible model: delta of the diffusive term delta c0 l0 <lap n> of the "
+                        "number-density continuity equation (delta-SPH analogue); 0 switches it off."),
+              number<S>("artificial_viscosity", &S::artificial_viscosity, "", bounds::ge(0),
+                        "Weakly compressible model: alpha of the artificial viscosity nu = alpha c0 l0 / (2 (d + 2)) "
+                        "(Monaghan 1992) that damps the acoustic noise; 0 switches it off."),
               boolean<S>("hydrostatic_initial_pressure", &S::hydrostatic_initial_pressure,
                          "Start from the hydrostatic pressure (warm start of the first pressure solve)."),
               choice<S>("laplacian", &S::laplacian,

@@ -373,3 +373,26 @@ TEST(SceneSchema, QuantityKeysCarryTheirUnitInTheName) {
   check(s.constraint);
   check(s.load);
 }
+
+namespace mpsfsi {
+namespace {
+
+// The weakly compressible model takes Koshizuka & Oka's repulsive gradient unless the scene names
+// one (gc blows that model up, docs/fluid.md §15); the projection model keeps gc.
+TEST(SceneParser, WeaklyCompressibleModelDefaultsToTheRepulsiveGradient) {
+  const Scene proj = parse_scene_string(kSmall, "small.toml");
+  EXPECT_EQ(proj.fluid->pressure_model, PressureModel::Projection);
+  EXPECT_EQ(proj.fluid->gradient, PressureGradientForm::Corrected);
+  const Scene wc = parse_scene_string(
+      kSmall, "small.toml", {"fluid.pressure_model=\"weakly_compressible\"", "fluid.sound_speed_m_s=25"});
+  EXPECT_EQ(wc.fluid->pressure_model, PressureModel::WeaklyCompressible);
+  EXPECT_DOUBLE_EQ(wc.fluid->sound_speed_m_s, 25);
+  EXPECT_EQ(wc.fluid->gradient, PressureGradientForm::Original);
+  const Scene chosen = parse_scene_string(kSmall, "small.toml",
+                                          {"fluid.pressure_model=\"weakly_compressible\"", "fluid.sound_speed_m_s=25",
+                                           "fluid.pressure_gradient=\"symmetric_sum\""});
+  EXPECT_EQ(chosen.fluid->gradient, PressureGradientForm::SymmetricSum);
+}
+
+}  // namespace
+}  // namespace mpsfsi

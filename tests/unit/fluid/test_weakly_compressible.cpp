@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+// The weakly compressible pressure model (src/fluid/weakly_compressible.hpp): its equation of
+// state, the hydrostatic correction of the number-density diffusion, its acoustic time-step limit
+// and a still tank in which the explicit pressure must carry the column.
+#include "core/cell_list_search.hpp"
+#include "fluid/projection_fluid.hpp"
+#include "fluid/weakly_compressible.hpp"
+#include "fluid_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace mpsfsi {
+namespace {
+
+FluidParams weakly_compressible(Real c0_m_s) {
+  FluidParams p;
+  p.pressure_model = PressureModel::WeaklyCompressible;
+  p.sound_speed_m_s = c0_m_s;
+  p.gradient = PressureGradientForm::Original;  // the scene default of this model
+  return p;
+}
+
+// p(n0) = 0, dp/dn at n0 = rho c0^2 / n0 for every gamma (the linearised law), the Tait curve
+// stiffens under compression, and number_density inverts pressure.
+TEST(EquationOfState, VanishesAtRestHasSlopeRhoC2AndInverts) {
+  for (const Real gamma : {1.0, 7.0}) {
+    const EquationOfState eos{1000, 30, gamma, 6.5};
+    EXPECT_DOUBLE_EQ(eos.pressure(6.5), 0);
+    const Real h = 1e-6 * 6.5;
+    const Real slope = (eos.pressure(6.5 + h) - eos.pressure(6.5 - h)) / (2 * h);
+    EXPECT_NEAR(slope, 1000 * 30 * 30 / 6.5, 1e-6 * slope) << "gamma " << gamma;
+    for (const Real p : {0.0, 100.0, 5e4, 2e5}) EXPECT_NEAR(eos.pressure(eos.number_density(p)), p, 1e-7 * (1 + p));
+    EXPECT_LT(eos.pressure(6.5 * 0.99), 0);  // tension below n0 (the model clamps it)
+  }
+  const EquationOfState lin{1000, 30, 1, 6.5}, tait{1000, 30, 7, 6.5};
+  EXPECT_GT(tait.pressure(6.5 * 1.05), lin.pressure(6.5 * 1.05));  // Tait is stiffer when compressed
+}
+
+// The diffusion acts on n - n_H: a hydrostatically stratified n (n0 (1 + g.(x - x_top)... linear in
+// height with slope -n0 |g| / c0^2) gives no diffusion anywhere, even at the free surface and next
+// to the walls, where the stencil is one-sided. A uniform n there would diffuse (the test of the
+// sign of the correction), and a local bump must decay.
+TEST(NumberDensityDiffusion, LeavesTheHydrostaticStratificationAloneAndFlattensABump) {
+  const Real l0 = 0.02, c0 = 20;
+  ParticleSystem<2> ps;
+  test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(0.2, 0.2), Vec<2>(0, 0), Vec<2>(0.2, 0.4), l0);
+  ProjectionFluid<2> fluid(ps, weakly_compressible(c0), l0);
+  CellListSearch<2> search;
+  fluid.initialize(search, true);
+  const auto x = ps[ps.position];
+  const Range fl = ps.range(Kind::Fluid);
+  const Real n0 = fluid.reference().number_density.n0;
+  std::vector<Real> n(ps.size(), n0), out(ps.size(), 0);
+  std::vector<PpeRole> roles(ps.size(), PpeRole::Inner);
+  for (Index i = fl.begin; i < fl.end; ++i) n[i] = n0 * (1.01 - 9.81 * x[i][1] / (c0 * c0));  // any constant offset
+  const Weight w = fluid.kernels().laplacian;
+  const Real kappa = 0.1 * c0 * l0;
+  const Vec<2> g(0, -9.81);
+  number_density_diffusion<2>(std::span<const Vec<2>>(x.data(), x.size()), fluid.neighbors(), n, roles, fl, w, n0,
+                              fluid.reference().laplacian.n0, fluid.reference().laplacian.lambda0, kappa, g, c0, out);
+  Real worst = 0;
+  for (Index i = fl.begin; i < fl.end; ++i) worst = std::max(worst, std::abs(out[i]));
+  EXPECT_LT(worst, 1e-12 * n0 * c0 / l0);
+  // Without stratification the one-sided stencils at the top and bottom rows see a gradient.
+  for (Index i = fl.begin; i < fl.end; ++i) n[i] = n0;
+  number_density_diffusion<2>(std::span<const Vec<2>>(x.data(), x.size()), fluid.neighbors(), n, roles, fl, w, n0,
+                              fluid.reference().laplacian.n0, fluid.reference().laplacian.lambda0, kappa, g, c0, out);
+  worst = 0;
+  for (Index i = fl.begin; i < fl.end; ++i) worst = std::max(worst, std::abs(out[i]));
+  EXPECT_GT(worst, 1e-3 * kappa * n0 * 9.81 / (c0 * c0) / l0);
+  // A bump of 1 % at one interior particle decays (its rate is negative), its neighbours rise.
+  Index mid = fl.begin;
+  for (Index i = fl.begin; i < fl.end; ++i)
+    if ((x[i] - Vec<2>(0.11, 0.11)).norm() < (x[mid] - Vec<2>(0.11, 0.11)).norm()) mid = i;
+  for (Index i = fl.begin; i < fl.end; ++i) n[i] = n0 * (1 - 9.81 * x[i][1] / (c0 * c0));
+  n[mid] *= 1.01;
+  number_density_diffusion<2>(std::span<const Vec<2>>(x.data(), x.size()), fluid.neighbors(), n, roles, fl, w, n0,
+                              fluid.reference().laplacian.n0, fluid.reference().laplacian.lambda0, kappa, g, c0, out);
+  EXPECT_LT(out[mid], 0);
+  // The rate equals kappa (2d / (lambda0 n0)) sum_j w_ij (n_j - n_i): for the bump alone that is
+  // -kappa (2d / lambda0) * 0.01 n_mid / n0 * (sum_j w_ij / n0) ~ -kappa 2d 0.01 / lambda0 (full support).
+  const Real expect = -kappa * 4 / fluid.reference().laplacian.lambda0 * 0.01 * n[mid] / 1.01;
+  EXPECT_NEAR(out[mid] / expect, 1.0, 0.02);
+}
+
+// Its own step limit: dt <= C_a l0 / (c0 + |u|max) beside the projection limits.
+TEST(WeaklyCompressible, StableStepHonoursTheAcousticLimit) {
+  const Real l0 = 0.02;
+  ParticleSystem<2> ps;
+  test::build_block_scene<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.1), l0);
+  ProjectionFluid<2> fluid(ps, weakly_compressible(25), l0);
+  CellListSearch<2> search;
+  fluid.initialize(search);
+  FluidTimeStepLimits lim;
+  lim.max_dt_s = 1.0;
+  EXPECT_NEAR(fluid.stable_dt(lim), 0.2 * l0 / 25, 1e-15);
+  ps[ps.velocity][3] = Vec<2>(5.0, 0.0);
+  EXPECT_NEAR(fluid.stable_dt(lim), 0.2 * l0 / 30, 1e-15);
+  lim.acoustic_courant_number = 0.1;
+  EXPECT_NEAR(fluid.stable_dt(lim), 0.1 * l0 / 30, 1e-15);
+  // The projection model has no acoustic limit.
+  ParticleSystem<2> ps2;
+  test::build_block_scene<2>(ps2, Vec<2>(0, 0), Vec<2>(0.1, 0.1), l0);
+  ProjectionFluid<2> projection(ps2, FluidParams{}, l0);
+  projection.initialize(search);
+  EXPECT_NEAR(projection.stable_dt(lim), 0.25 * std::sqrt(l0 / 9.81), 1e-15);
+}
+
+TEST(WeaklyCompressible, NeedsASoundSpeed) {
+  FluidParams p = weakly_compressible(0);
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.sound_speed_m_s = 20;
+  p.eos_exponent = 0.5;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+// Still tank, 0.4 m deep (20 layers), c0 = 20 m/s (10 sqrt(g H)), 0.8 s: the explicit pressure must
+// carry the column. Time means over the last 0.3 s: interior slope within 5 % of rho g (measured
+// 0.993), floor wall pressure within 10 % of rho g H (measured 1.059: the fluid next to the floor is
+// compressed a little more than hydrostatic, as the walls push only through it), nothing escapes,
+// residual motion below 5 % of sqrt(g H) (measured 1.7 %). A missing factor in the equation of
+// state or a wrong sign of the continuity rate misses by far more: the column collapses or explodes.
+TEST(WeaklyCompressible, StillTankCarriesTheHydrostaticPressure) {
+  const test::ScopedThreadCount one_thread(1);
+  const Real l0 = 0.02, W = 0.2, H = 0.4, c0 = 20, rho = 1000, g = 9.81;
+  ParticleSystem<2> ps;
+  test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(W, H), Vec<2>(0, 0), Vec<2>(W, 0.6), l0);
+  ProjectionFluid<2> fluid(ps, weakly_compressible(c0), l0);
+  CellListSearch<2> search;
+  fluid.initialize(search, true);
+  FluidTimeStepLimits lim;
+  Real t = 0, floor_sum = 0, slope_sum = 0;
+  int samples = 0;
+  while (t < 0.8) {
+    const Real dt = fluid.stable_dt(lim);
+    fluid.step(dt, search);
+    t += dt;
+    if (t < 0.5) continue;
+    const auto x = ps[ps.position];
+    const auto p = ps[ps.pressure];
+    Real sum = 0;
+    int cnt = 0;
+    for (Index i = ps.range(Kind::Wall).begin; i < ps.range(Kind::Wall).end; ++i)
+      if (std::abs(x[i][1] + l0 / 2) < 1e-9 && x[i][0] > 2 * l0 && x[i][0] < W - 2 * l0) {
+        sum += p[i];
+        ++cnt;
+      }
+    floor_sum += sum / cnt / (rho * g * H);
+    Real sy = 0, sp = 0, syy = 0, syp = 0;
+    int m = 0;
+    for (Index i = ps.range(Kind::Fluid).begin; i < ps.range(Kind::Fluid).end; ++i) {
+      if (x[i][1] < 0.1 * H || x[i][1] > 0.8 * H || x[i][0] < 2 * l0 || x[i][0] > W - 2 * l0) continue;
+      sy += x[i][1], sp += p[i], syy += x[i][1] * x[i][1], syp += x[i][1] * p[i];
+      ++m;
+    }
+    slope_sum += -((m * syp - sy * sp) / (m * syy - sy * sy)) / (rho * g);
+    ++samples;
+  }
+  const Real floor = floor_sum / samples, slope = slope_sum / samples;
+  const auto x = ps[ps.position];
+  const auto u = ps[ps.velocity];
+  Real su2 = 0;
+  int escaped = 0;
+  const Range fl = ps.range(Kind::Fluid);
+  for (Index i = fl.begin; i < fl.end; ++i) {
+    su2 += u[i].squaredNorm();
+    if (x[i][0] < -l0 || x[i][0] > W + l0 || x[i][1] < -l0 || x[i][1] > H + 5 * l0) ++escaped;
+  }
+  const Real rms = std::sqrt(su2 / fl.size());
+  std::printf("[weakly compressible tank] floor p/(rho g H) = %.4f, slope/(rho g) = %.4f, rms|u| = %.2e m/s\n", floor,
+              slope, rms);
+  EXPECT_NEAR(floor, 1.0, 0.10);
+  EXPECT_NEAR(slope, 1.0, 0.05);
+  EXPECT_EQ(escaped, 0);
+  EXPECT_LT(rms, 0.05 * std::sqrt(g * H));
+}
+
+}  // namespace
+}  // namespace mpsfsi
