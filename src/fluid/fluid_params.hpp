@@ -182,6 +182,9 @@ struct FluidParams {
   /// Search radius = max re + skin, skin = skin_safety * 2 * dt * (max|u^n| + dt |g|); the list is
   /// rebuilt at r* when the predicted displacement exceeds skin / 2.
   Real neighbor_skin_safety = 1.5;
+  /// Smallest skin, in l0: the list is reused over steps until a particle has moved skin / 2 since
+  /// the build (a Verlet list); matters where dt is small (weakly compressible model, still water).
+  Real neighbor_skin_min_l0 = 0.3;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const {
@@ -210,6 +213,7 @@ struct FluidParams {
       bad("dynamic_stabilisation_distance_l0 must lie in (0, 1]");
     if (!(gc_min_rcond > 0 && gc_min_rcond < 1)) bad("gc_min_rcond must lie in (0, 1)");
     if (!(neighbor_skin_safety >= 1)) bad("neighbor_skin_safety must be >= 1");
+    if (!(neighbor_skin_min_l0 >= 0 && neighbor_skin_min_l0 <= 2)) bad("neighbor_skin_min_l0 must lie in [0, 2]");
   }
 
   [[nodiscard]] Real max_re_l0() const {

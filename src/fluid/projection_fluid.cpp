@@ -196,12 +196,26 @@ void ProjectionFluid<Dim>::begin_step() {
 template <int Dim>
 void ProjectionFluid<Dim>::search_neighbors(Real dt, NeighborSearch<Dim>& search, FluidStepStats& stats) {
   PhaseTimer timer(stats.timings.neighbor_search_s);
-  // Skin: twice the largest predicted displacement, with a safety factor; exact check after the
-  // predictor and collision (ensure_neighbors_cover_prediction).
+  // Verlet list: built at x^b with radius max re + skin, it holds every pair within max re as long
+  // as no particle has moved more than skin / 2 since x^b. This step's predictor moves a particle by
+  // at most about dt (|u|max + dt |g|) (bounded again exactly after the predictor and collision, in
+  // ensure_neighbors_cover_prediction). Skin: twice that with a safety factor, and at least
+  // neighbor_skin_min_l0 l0, so that a list built at small dt (the weakly compressible model) serves
+  // many steps. Rows are sorted by j and every loop cuts at its own re, so a reused list gives the
+  // same sums, bit for bit, as a fresh one.
+  const Index n = ps_.size();
   const Real umax = reduce_max(fluid_.begin, fluid_.end, [&](Index i) { return u_n_[i].norm(); }, 0.0);
   const Real gn = params_.gravity<Dim>().norm();
-  list_skin_ = params_.neighbor_skin_safety * 2 * dt * (umax + dt * gn) + 1e-6 * l0_;
+  const Real step_move = params_.neighbor_skin_safety * dt * (umax + dt * gn) + 1e-6 * l0_;
+  if (list_valid_ && static_cast<Index>(x_list_.size()) == n) {
+    const Real drift = reduce_max(0, n, [&](Index i) { return (x_n_[i] - x_list_[i]).squaredNorm(); }, 0.0);
+    if (2 * (std::sqrt(drift) + step_move) < list_skin_) return;
+  }
+  list_skin_ = std::max(2 * step_move, params_.neighbor_skin_min_l0 * l0_);
   search.build(std::span<const VecD>(x_n_.data(), x_n_.size()), kernels_.max_re() + list_skin_, nl_);
+  x_list_ = x_n_;
+  list_valid_ = true;
+  stats.neighbor_list_built = true;
 }
 
 template <int Dim>
@@ -237,12 +251,15 @@ void ProjectionFluid<Dim>::collide(Real dt, FluidStepStats& stats) {
 template <int Dim>
 void ProjectionFluid<Dim>::ensure_neighbors_cover_prediction(NeighborSearch<Dim>& search, FluidStepStats& stats) {
   const auto x = ps_[ps_.position];
+  const Index n = ps_.size();
+  // Every pair within re at r* was within re + 2 d_max at x^b (d: displacement since the build).
   predicted_displacement_ =
-      reduce_max(fluid_.begin, fluid_.end, [&](Index i) { return (x[i] - x_n_[i]).norm(); }, 0.0);
-  // A pair within re at r* was within re + 2 d_max at r^n: covered while 2 d_max < skin.
+      std::sqrt(reduce_max(0, n, [&](Index i) { return (x[i] - x_list_[i]).squaredNorm(); }, 0.0));
   if (2 * predicted_displacement_ < list_skin_) return;
   PhaseTimer timer(stats.timings.neighbor_search_s);
   search.build(std::span<const VecD>(x.data(), x.size()), kernels_.max_re() * (1 + 1e-9), nl_);
+  for_each_index(0, n, [&](Index i) { x_list_[i] = x[i]; });
+  list_skin_ = kernels_.max_re() * 1e-9;  // no margin left: the next step builds again
   stats.neighbor_list_rebuilt = true;
 }
 

@@ -57,6 +57,7 @@ struct FluidStepStats {
   Real max_number_density_ratio = 1;  ///< max n*/n0 over non-isolated fluid
   Real max_speed_m_s = 0;             ///< max |u^{n+1}| over fluid
   Real max_acceleration_m_s2 = 0;     ///< max |u^{n+1} - u^n| / dt over fluid
+  bool neighbor_list_built = false;   ///< the Verlet list was built at r^n (not reused from an earlier step)
   bool neighbor_list_rebuilt = false; ///< the skin was exceeded and the list rebuilt at r*
   FluidStepTimings timings;
 };
@@ -155,6 +156,8 @@ class ProjectionFluid {
   // per-step scratch (recomputed every step, so reordering between steps is harmless)
   NeighborList nl_;
   Real list_skin_ = 0;
+  bool list_valid_ = false;         ///< nl_ was built here (false after construction: first step builds)
+  std::vector<VecD> x_list_;        ///< positions at the last build of nl_
   Real predicted_displacement_ = 0;
   Range fluid_{};
   Index end_non_dummy_ = 0;
