@@ -34,6 +34,9 @@ file it writes into its --out directory):
       [[case.model]]
       name = "projection (default)"
       set = []                                # scene overrides of this model ("fluid.source=hs_ecs")
+      out = ""                                # optional: this model's own fixed --out (overrides the case's)
+      reuse = false                           # optional: this model's own `reuse`
+      resolutions = [0.04]                    # optional: this model's own resolutions
 
 Each run gets --out out/study/<name>/<case>/<model>/<res> (or the case's `out`), the model's --set
 overrides and --threads; with --existing the scripts' own --existing flag is passed (re-analyse,
@@ -86,7 +89,9 @@ def number(row, key):
 
 def run_case(case, model, res, args, root, existing):
     """One script run; returns a dict with l0, particles, steps, wall, error (or None)."""
-    out = case.get("out") or os.path.join(root, slug(case["name"]), slug(model["name"]), f"{res:g}")
+    out = model.get("out") or case.get("out") or os.path.join(root, slug(case["name"]), slug(model["name"]), f"{res:g}")
+    if not os.path.isabs(out):
+        out = os.path.join(mt.ROOT, out)
     cmd = [sys.executable, os.path.join(mt.ROOT, "tools", case["tool"]), "--out", out, "--binary", args.binary]
     cmd += [a.replace("{res}", f"{res:g}") for a in case.get("args", [])]
     for s in model.get("set", []):
@@ -110,7 +115,7 @@ def run_case(case, model, res, args, root, existing):
     if want:
         rows = [r for r in rows if number(r, want) is not None and abs(number(r, want) - res) <= 1e-6 * abs(res)]
     if not rows:
-        if existing and case.get("reuse") and not args.existing:
+        if existing and model.get("reuse", case.get("reuse")) and not args.existing:
             return run_case(case, model, res, args, root, False)  # nothing to reuse yet: run it
         print(f"error: no result row for {case['name']} / {model['name']} / {res:g} "
               f"(exit {proc.returncode}); stderr tail:\n{proc.stderr[-800:]}", file=sys.stderr)
@@ -200,8 +205,8 @@ def main():
     results, failed = [], 0
     for case in spec.get("case", []):
         for model in case.get("model", [{"name": "default", "set": []}]):
-            for res in case["resolutions"]:
-                r = run_case(case, model, res, args, root, args.existing or case.get("reuse", False))
+            for res in model.get("resolutions", case["resolutions"]):
+                r = run_case(case, model, res, args, root, args.existing or model.get("reuse", case.get("reuse", False)))
                 if r is None or r["error"] is None:
                     failed += 1
                     continue
