@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Whole-run cost of the projection fluid on the Koshizuka-Oka dam break (docs/performance.md).
+"""Whole-run cost of the fluid models on the Koshizuka-Oka dam break (docs/performance.md).
 
 Runs examples/dam_break/scene.toml at several resolutions and thread counts for a fixed simulated
 time, and prints a Markdown table per run: fluid particles, steps, PPE iterations per step (mean,
@@ -12,6 +12,12 @@ median wall time is reported (the machines are shared and noisy).
 
 Default resolutions: about 1e4, 4e4 and 1.6e5 fluid particles (l0 = 2.06, 1.03, 0.516 mm), simulated
 to 0.1, 0.04 and 0.02 s, the windows of the DualSPHysics figures quoted in the Fluid issue.
+--model weakly_compressible runs the explicit model (c0 = 25 m/s, 10 sqrt(2 g H)) instead.
+
+Two costs per fluid particle-step are printed: "run" (the whole wall time, set-up and output
+included, the figure a user sees) and "step" (the sum of the step's profile parts: neighbour
+search, pressure, other; the figure the targets are about, independent of how few steps a big run
+takes).
 """
 import argparse
 import os
@@ -50,8 +56,11 @@ def main():
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--set", action="append", default=[], help="extra scene override, e.g. fluid.preconditioner=\"amg\"")
+    ap.add_argument("--model", default="projection", choices=["projection", "weakly_compressible"])
     args = ap.parse_args()
 
+    model_sets = [] if args.model == "projection" else \
+        ["fluid.pressure_model=weakly_compressible", "fluid.sound_speed_m_s=25"]
     rows = []
     for item in args.particles.split(","):
         n_target, t_end = (float(v) for v in item.split(":"))
@@ -62,7 +71,7 @@ def main():
                 out = os.path.join(args.out, f"n{int(n_target)}_t{threads}_r{r}")
                 # No VTK frames and no checkpoint during the run: the table measures the solver.
                 sets = [f"simulation.particle_spacing_m={l0:.6g}", f"simulation.end_time_s={t_end}",
-                        f"output.interval_s={t_end}", "output.checkpoint_interval_s=0"] + args.set
+                        f"output.interval_s={t_end}", "output.checkpoint_interval_s=0"] + model_sets + args.set
                 results.append(run_once(args.binary, args.scene, out, sets, threads))
             results.sort(key=lambda x: x[0])
             wall, rss_kib, s = results[len(results) // 2]
@@ -72,10 +81,12 @@ def main():
             its = s["solver"].get("ppe_iterations", {})
             per_step = {k: 1e3 * prof.get(k, 0.0) / steps for k in ("neighbor_search", "ppe_assembly", "ppe_solve", "fluid_other")}
             step_total = 1e3 * s["wall_time_s"] / steps
+            step_only_s = sum(prof.get(k, 0.0) for k in ("neighbor_search", "ppe_assembly", "ppe_solve", "fluid_other"))
             rows.append({
                 "fluid": nf, "total": s["particles"]["total"], "threads": threads, "l0_mm": 1e3 * l0, "t_end": t_end,
                 "steps": steps, "its_mean": its.get("mean", 0), "its_max": its.get("max", 0), **per_step,
                 "step_ms": step_total, "us_per_particle_step": 1e6 * s["wall_time_s"] / (steps * nf),
+                "us_step_only": 1e6 * step_only_s / (steps * nf),
                 "sim_per_wall": s["physical_time_s"] / s["wall_time_s"],
                 "kib_per_particle": rss_kib / s["particles"]["total"],
             })
@@ -83,13 +94,14 @@ def main():
                   file=sys.stderr)
 
     print("| fluid particles | all particles | l0 [mm] | threads | simulated [s] | steps | PPE its mean / max | "
-          "search | assembly | solve | other | step [ms] | µs per fluid particle-step | simulated s per wall s | "
+          "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step | simulated s per wall s | "
           "peak RSS per particle [KiB] |")
+    print(f"model: {args.model}")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['fluid']:,} | {r['total']:,} | {r['l0_mm']:.3f} | {r['threads']} | {r['t_end']:g} | {r['steps']} | "
               f"{r['its_mean']:.1f} / {r['its_max']:.0f} | {r['neighbor_search']:.2f} | {r['ppe_assembly']:.2f} | "
-              f"{r['ppe_solve']:.2f} | {r['fluid_other']:.2f} | {r['step_ms']:.2f} | {r['us_per_particle_step']:.2f} | "
+              f"{r['ppe_solve']:.2f} | {r['fluid_other']:.2f} | {r['step_ms']:.2f} | {r['us_per_particle_step']:.2f} / {r['us_step_only']:.2f} | "
               f"{r['sim_per_wall']:.2e} | {r['kib_per_particle']:.2f} |".replace(",", "\u2009"))
     return 0
 

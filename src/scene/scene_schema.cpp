@@ -181,8 +181,9 @@ TableSchema<SolidSpec> solid_keys() {
                   .only_in_dimension(2),
               number<S>("hourglass_coefficient", &S::hourglass_coefficient, "", bounds::ge(0),
                         "alpha of the hourglass-control potential (Kondo et al. 2010); 0 switches it off."),
-              number<S>("time_step_safety", &S::time_step_safety, "", bounds::gt_le(0, 1),
-                        "C_s in dt_s = C_s l0 / (c_p + |v|max); measured stability limit about 1.15."),
+              number<S>("time_step_safety", &S::time_step_safety, "", bounds::gt_le(0, 10),
+                        "C_s in dt_s = C_s l0 / (c_p + |v|max); measured stability limit about 1.15 (above it the "
+                        "run stops with exit code 3; values up to 10 are accepted for stability studies)."),
               number<S>("influence_radius_l0", &S::influence_radius_l0, "l0", bounds::gt_le(1.5, 8),
                         "Radius of the reference neighbourhood of a solid particle, in units of l0."),
               number<S>("damping_1_s", &S::damping_1_s, "1/s", bounds::ge(0),
