@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 namespace mpsfsi {
@@ -84,6 +85,14 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
           break;
         case ShapeSpec::Type::Tank:
           throw std::invalid_argument("body '" + body.name + "': shape \"tank\" is only for wall bodies");
+      }
+      if (body.perturbation_l0 > 0) {
+        // Disordered start (stability suite, docs/stability.md §5): one generator per body, seeded by
+        // its index, so a scene always gives the same particles.
+        std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(id));
+        std::uniform_real_distribution<Real> shift(-body.perturbation_l0 * l0, body.perturbation_l0 * l0);
+        for (auto& p : pts)
+          for (int d = 0; d < Dim; ++d) p[d] += shift(rng);
       }
       particles.add_particles(particle_kind(body.kind), pts, id);
     }

@@ -67,6 +67,7 @@ struct BodySpec {
   Real mode_clamp_x_m = 0;         ///< x of the clamp face (the mode is 0 for x <= this)
   Real mode_length_m = 0;          ///< free length L of the cantilever
   Real mode_tip_velocity_m_s = 0;  ///< transverse velocity of the tip (x = clamp + L), V_f c0 in Gray et al.
+  Real perturbation_l0 = 0;        ///< fluid/solid: uniform random displacement in [-a, a] l0 per coordinate
   int source_line = 0;   ///< line of the [[body]] header in the scene file, for messages
 
   friend bool operator==(const BodySpec&, const BodySpec&) = default;

@@ -319,6 +319,11 @@ TableSchema<BodySpec> body_keys() {
                         "Transverse (y) velocity of the cantilever tip, V_f c0 in Gray et al. (2001).")
                   .require()
                   .only_when("initial_velocity", {"cantilever_mode1"}),
+              number<S>("perturbation_l0", &S::perturbation_l0, "l0", bounds::ge_lt(0, 0.5),
+                        "Fluid and solid bodies: displace every particle by an independent uniform amount in "
+                        "[-a, a] l0 per coordinate (fixed seed per body: reproducible), to test the method on a "
+                        "disordered start; 0: the regular lattice.")
+                  .only_when("kind", {"fluid", "solid"}),
           }};
 }
 
