@@ -3,6 +3,7 @@
 
 #include "core/numerical_failure.hpp"
 #include "core/parallel.hpp"
+#include "fluid/artificial_viscosity.hpp"
 #include "fluid/boundary_pressure.hpp"
 #include "fluid/dynamic_stabilisation.hpp"
 #include "fluid/free_surface.hpp"
@@ -113,7 +114,8 @@ Real ProjectionFluid<Dim>::stable_dt(const FluidTimeStepLimits& limits) const {
   if (umax > 0) dt = std::min(dt, limits.courant_number * l0_ / umax);
   const Real amax = std::max(last_max_acceleration_, params_.gravity<Dim>().norm());
   if (amax > 0) dt = std::min(dt, limits.acceleration_factor * std::sqrt(l0_ / amax));
-  const Real nu = viscosity_m2_s();
+  // The pair viscosity's coefficient is (d + 2) nu_art (artificial_viscosity.hpp).
+  const Real nu = params_.kinematic_viscosity_m2_s + (Dim + 2) * artificial_viscosity_m2_s();
   if (nu > 0) dt = std::min(dt, limits.viscous_factor * l0_ * l0_ / nu);
   if (params_.pressure_model == PressureModel::WeaklyCompressible)
     dt = std::min(dt, limits.acoustic_courant_number * l0_ / (params_.sound_speed_m_s + umax));
@@ -121,10 +123,10 @@ Real ProjectionFluid<Dim>::stable_dt(const FluidTimeStepLimits& limits) const {
 }
 
 template <int Dim>
-Real ProjectionFluid<Dim>::viscosity_m2_s() const {
-  if (params_.pressure_model != PressureModel::WeaklyCompressible) return params_.kinematic_viscosity_m2_s;
+Real ProjectionFluid<Dim>::artificial_viscosity_m2_s() const {
+  if (params_.pressure_model != PressureModel::WeaklyCompressible) return 0;
   // Monaghan's (1992) artificial viscosity alpha h c0 acts like nu = alpha h c0 / (2 (d + 2)); h -> l0.
-  return params_.kinematic_viscosity_m2_s + params_.artificial_viscosity * params_.sound_speed_m_s * l0_ / (2 * (Dim + 2));
+  return params_.artificial_viscosity * params_.sound_speed_m_s * l0_ / (2 * (Dim + 2));
 }
 
 template <int Dim>
@@ -234,8 +236,16 @@ void ProjectionFluid<Dim>::predict(Real dt) {
   const ViscousLaplacian<Dim> lap{kernels_.laplacian, reference_.laplacian.n0, reference_.laplacian.lambda0,
                                   params_.laplacian};
   predict_velocity<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()),
-                        std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, lap, viscosity_m2_s(),
+                        std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, lap, params_.kinematic_viscosity_m2_s,
                         params_.gravity<Dim>(), dt, fluid_, u);
+  if (const Real nu_art = artificial_viscosity_m2_s(); nu_art > 0) {
+    // explicit, at (r^n, u^n) like the viscous term; accel_ is free until the corrector
+    artificial_viscosity_acceleration<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()),
+                                           std::span<const VecD>(u_n_.data(), u_n_.size()), nl_, kernels_.laplacian,
+                                           reference_.laplacian.n0, reference_.laplacian.lambda0, nu_art, fluid_,
+                                           std::span<VecD>(accel_.data(), accel_.size()));
+    for_each_index(fluid_.begin, fluid_.end, [&](Index i) { u[i] += dt * accel_[i]; });
+  }
   advance_positions<Dim>(std::span<const VecD>(x_n_.data(), x_n_.size()), std::span<const VecD>(u.data(), u.size()), dt,
                          fluid_, x);
 }

@@ -100,9 +100,9 @@ class ProjectionFluid {
   [[nodiscard]] Real particle_spacing() const { return l0_; }
   /// Tait's equation of state of the weakly compressible model (n0 of the number-density kernel).
   [[nodiscard]] EquationOfState equation_of_state() const;
-  /// Kinematic viscosity of the viscous term [m^2/s]: nu, plus for the weakly compressible model the
-  /// artificial viscosity alpha c0 l0 / (2 (d + 2)) that damps its acoustic noise.
-  [[nodiscard]] Real viscosity_m2_s() const;
+  /// nu_art = alpha c0 l0 / (2 (d + 2)) of the weakly compressible model's pair viscosity
+  /// (artificial_viscosity.hpp) [m^2/s]; 0 for the projection model.
+  [[nodiscard]] Real artificial_viscosity_m2_s() const;
   /// m = rho l0^d [kg] (per unit depth in 2D).
   [[nodiscard]] Real particle_mass() const;
   [[nodiscard]] FieldHandle<std::uint8_t> ppe_role_field() const { return role_field_; }

@@ -120,9 +120,9 @@ TEST(WeaklyCompressible, NeedsASoundSpeed) {
 
 // Still tank, 0.4 m deep (20 layers), c0 = 20 m/s (10 sqrt(g H)), 0.8 s: the explicit pressure must
 // carry the column. Time means over the last 0.3 s: interior slope within 5 % of rho g (measured
-// 0.993), floor wall pressure within 10 % of rho g H (measured 1.059: the fluid next to the floor is
+// 0.979), floor wall pressure within 10 % of rho g H (measured 1.074: the fluid next to the floor is
 // compressed a little more than hydrostatic, as the walls push only through it), nothing escapes,
-// residual motion below 5 % of sqrt(g H) (measured 1.7 %). A missing factor in the equation of
+// residual motion below 5 % of sqrt(g H) (measured 1.3 %). A missing factor in the equation of
 // state or a wrong sign of the continuity rate misses by far more: the column collapses or explodes.
 TEST(WeaklyCompressible, StillTankCarriesTheHydrostaticPressure) {
   const test::ScopedThreadCount one_thread(1);
