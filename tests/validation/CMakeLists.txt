@@ -147,3 +147,14 @@ add_test(NAME validation.study_smoke
          COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/study.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/study_smoke.toml --binary $<TARGET_FILE:mpsfsi_app>)
 set_tests_properties(validation.study_smoke PROPERTIES LABELS validation TIMEOUT 300)
+
+# ---- stability suite (docs/stability.md), the coarse subset ---------------------------------------
+# tools/stability.py --ctest: one aluminium wedge at the default time-step factors (l0 = 20 mm), the
+# 2-layer plate under a dam-break surge to 0.3 s (no fluid particle crosses it), the still tank for
+# 5e3 steps, a free elastic block for 100 periods (energy drift < 1e-3, momenta to round-off), the
+# still tank from a lattice perturbed by 0.3 l0, and the fast unstable inputs (fluid C = 1, solid
+# S = 5.75: exit code 3 with a diagnosis). About 2-3 min on one thread.
+add_test(NAME validation.stability_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/stability.py --ctest
+                 --binary $<TARGET_FILE:mpsfsi_app> --out-root ${CMAKE_CURRENT_BINARY_DIR}/stability_coarse)
+set_tests_properties(validation.stability_coarse PROPERTIES LABELS validation TIMEOUT 900)
