@@ -36,14 +36,15 @@ def run_once(binary, scene, out, overrides, threads):
     cmd = [binary, "run", scene, "--out", out, "--quiet", "--threads", str(threads)]
     for o in overrides:
         cmd += ["--set", o]
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
     proc = subprocess.run(cmd)
     wall = time.monotonic() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KiB, max over all children so far
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # ru_maxrss: KiB, max over all children so far
     if proc.returncode != 0:
         mt.fail(f"{' '.join(cmd)} exited with {proc.returncode}")
-    return wall, max(before, after), mt.read_summary(out)
+    cpu = (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)
+    return wall, max(r0.ru_maxrss, r1.ru_maxrss), mt.read_summary(out), cpu
 
 
 def main():
@@ -74,7 +75,7 @@ def main():
                         f"output.interval_s={t_end}", "output.checkpoint_interval_s=0"] + model_sets + args.set
                 results.append(run_once(args.binary, args.scene, out, sets, threads))
             results.sort(key=lambda x: x[0])
-            wall, rss_kib, s = results[len(results) // 2]
+            wall, rss_kib, s, cpu = results[len(results) // 2]
             steps = s["steps"]
             nf = s["particles"]["fluid"]
             prof = s["profile_s"]
@@ -87,6 +88,7 @@ def main():
                 "steps": steps, "its_mean": its.get("mean", 0), "its_max": its.get("max", 0), **per_step,
                 "step_ms": step_total, "us_per_particle_step": 1e6 * s["wall_time_s"] / (steps * nf),
                 "us_step_only": 1e6 * step_only_s / (steps * nf),
+                "cpu_us": 1e6 * cpu / (steps * nf), "load": os.getloadavg()[0],
                 "sim_per_wall": s["physical_time_s"] / s["wall_time_s"],
                 "kib_per_particle": rss_kib / s["particles"]["total"],
             })
@@ -94,15 +96,15 @@ def main():
                   file=sys.stderr)
 
     print("| fluid particles | all particles | l0 [mm] | threads | simulated [s] | steps | PPE its mean / max | "
-          "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step | simulated s per wall s | "
-          "peak RSS per particle [KiB] |")
+          "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step / run CPU | simulated s per wall s | "
+          "peak RSS per particle [KiB] | load |")
     print(f"model: {args.model}")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['fluid']:,} | {r['total']:,} | {r['l0_mm']:.3f} | {r['threads']} | {r['t_end']:g} | {r['steps']} | "
               f"{r['its_mean']:.1f} / {r['its_max']:.0f} | {r['neighbor_search']:.2f} | {r['ppe_assembly']:.2f} | "
-              f"{r['ppe_solve']:.2f} | {r['fluid_other']:.2f} | {r['step_ms']:.2f} | {r['us_per_particle_step']:.2f} / {r['us_step_only']:.2f} | "
-              f"{r['sim_per_wall']:.2e} | {r['kib_per_particle']:.2f} |".replace(",", "\u2009"))
+              f"{r['ppe_solve']:.2f} | {r['fluid_other']:.2f} | {r['step_ms']:.2f} | {r['us_per_particle_step']:.2f} / {r['us_step_only']:.2f} / {r['cpu_us']:.2f} | "
+              f"{r['sim_per_wall']:.2e} | {r['kib_per_particle']:.2f} | {r['load']:.1f} |".replace(",", "\u2009"))
     return 0
 
 

@@ -225,7 +225,7 @@ def wedge_markdown(rows):
     for r in rows:
         lines.append(f"| {r['material']} | {r['l0'] * 1e3:.3g} | {r['courant']:g} | {r['solid']:g} | {r['reason']} | "
                      f"{fmt(r['steps'], '.0f')} | {fmt(r['substeps'], '.1f')} | {fmt(r['wall_s'], '.0f')} | "
-                     f"{fmt(r['wB_mm'], '.2f')} | {fmt(r['wB_dev'], '+.1%')} | {fmt(r['min_detF'], '.3f')} | "
+                     f"{fmt(r['wB_mm'], '.2f')} | {fmt(r['wB_dev'], '+.1%')} | {fmt(r['min_detF'], '.3g')} | "
                      f"{fmt(r['max_n_ratio'], '.2f')} |")
     return "\n".join(lines)
 
