@@ -73,6 +73,8 @@ void ElasticSolid<Dim>::initialize() {
   time_s_ = 0;
   substeps_ = 0;
   external_work_j_ = 0;
+  constraint_work_j_ = 0;
+  load_work_j_ = 0;
   initialized_ = true;
 }
 
@@ -271,6 +273,12 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
   const Real c = params_.damping_1_s;
   auto ramp = [&](Real t) { return !have_load_ ? 0.0 : load_ramp_s_ > 0 ? std::min(1.0, t / load_ramp_s_) : 1.0; };
   std::vector<VecD> v_half(constraint_sets_.size() + 1, VecD::Zero()), v_end(constraint_sets_.size() + 1, VecD::Zero());
+  const bool prescribed = std::any_of(constraint_sets_.begin(), constraint_sets_.end(), [](const ConstraintSet& q) {
+    return q.type == SolidConstraint::PrescribedVelocity;
+  });
+  auto is_prescribed = [&](std::uint8_t cs) {
+    return cs != 0 && constraint_sets_[cs - 1].type == SolidConstraint::PrescribedVelocity;
+  };
 
   for (int s = 0; s < n; ++s) {
     const Real t0 = time_s_, th = t0 + 0.5 * h, t1 = t0 + h;
@@ -280,6 +288,16 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
       v_half[q + 1] = constraint_sets_[q].velocity(th);
       v_end[q + 1] = constraint_sets_[q].velocity(t1);
     }
+    // Work of the velocity constraints over the sub-step, R . v_half h with
+    // R = m (v^{n+1} - v^n) / h - (f_int^n + f_int^{n+1}) / 2 - f_ext - m g: the part at t^n here,
+    // the part at t^{n+1} after the force evaluation below (diagnostic; SolidTotals::constraint_work_j).
+    if (prescribed)
+      constraint_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
+        const Index i = b + k;
+        if (!is_prescribed(con[i])) return 0.0;
+        const Real m = 1.0 / inv_mass_[k];
+        return (-m * v[i] - h * (0.5 * internal_force_[k] + fe[i] + m * g)).dot(v_half[con[i]]);
+      });
     // kick (dt/2) + drift (dt)
     for_each_index(0, N, [&](Index k) {
       const Index i = b + k;
@@ -298,8 +316,20 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
         x[i] += h * v[i];
       }
     });
+    if (have_load_)
+      load_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
+        const Index i = b + k;
+        return con[i] == 0 ? rh * fl[i].dot(h * v[i]) : 0.0;  // v = v^{n+1/2} of the free particles
+      });
     time_s_ = t1;
     compute_internal_forces();
+    if (prescribed)
+      constraint_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
+        const Index i = b + k;
+        if (!is_prescribed(con[i])) return 0.0;
+        const Real m = 1.0 / inv_mass_[k];
+        return (m * v_end[con[i]] - 0.5 * h * internal_force_[k]).dot(v_half[con[i]]);
+      });
     // kick (dt/2); the damping term is taken at v^{n+1} (implicit, unconditionally stable)
     for_each_index(0, N, [&](Index k) {
       const Index i = b + k;
@@ -398,6 +428,8 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   t.gravity_energy_j = acc[Dim + 6];
   t.external_work_j = external_work_j_;
   for (Real wk : work_) t.external_work_j += wk;
+  t.constraint_work_j = constraint_work_j_;
+  t.load_work_j = load_work_j_;
   if constexpr (Dim == 2) {
     const auto w = ps_[spin_];
     const Real I = l0_ * l0_ / 6;

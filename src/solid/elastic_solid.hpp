@@ -57,6 +57,11 @@ struct SolidTotals {
   Real hourglass_energy_j = 0;   ///< Phi_HG
   Real gravity_energy_j = 0;     ///< -sum m g . x
   Real external_work_j = 0;      ///< work done on the solid by loads and the external force since t = 0
+  /// Work done by the constraints that prescribe a velocity since t = 0: sum over those particles of
+  /// the integral of R . v dt, R = m dv/dt - f_int - f_ext - m g the force that keeps them on their
+  /// path (the energy a moving support or a body with prescribed motion puts into fluid and solid).
+  Real constraint_work_j = 0;
+  Real load_work_j = 0;          ///< work of the loads on the free particles since t = 0 (part of external_work_j)
   [[nodiscard]] Real mechanical_energy_j() const {
     return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j;
   }
@@ -131,13 +136,19 @@ class ElasticSolid {
     std::int64_t substeps = 0;
     Real external_work_j = 0;
     std::vector<Real> work_j;
+    Real constraint_work_j = 0;
+    Real load_work_j = 0;
   };
-  [[nodiscard]] IntegratorState integrator_state() const { return {time_s_, substeps_, external_work_j_, work_}; }
+  [[nodiscard]] IntegratorState integrator_state() const {
+    return {time_s_, substeps_, external_work_j_, work_, constraint_work_j_, load_work_j_};
+  }
   void restore_integrator_state(const IntegratorState& s) {
     time_s_ = s.time_s;
     substeps_ = s.substeps;
     external_work_j_ = s.external_work_j;
     work_ = s.work_j;
+    constraint_work_j_ = s.constraint_work_j;
+    load_work_j_ = s.load_work_j;
   }
   /// m = rho l0^d of particle index i [kg; 2D: kg per metre of span].
   [[nodiscard]] Real particle_mass(Index i) const;
@@ -165,6 +176,8 @@ class ElasticSolid {
   Real time_s_ = 0;
   std::int64_t substeps_ = 0;
   Real external_work_j_ = 0;
+  Real constraint_work_j_ = 0;  ///< see SolidTotals::constraint_work_j
+  Real load_work_j_ = 0;
 
   FieldHandle<VecD> reference_position_, external_force_, load_force_, displacement_;
   FieldHandle<MatD> cauchy_stress_, strain_;

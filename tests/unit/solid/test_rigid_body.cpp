@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mpsfsi {
@@ -45,6 +46,51 @@ TEST(RigidBody, PartlyPrescribedSolidKeepsTheElasticStepLimit) {
   solid->prescribe_velocity([](const Vec<2>& X, std::int32_t) { return X.x() < 0.02; },
                             [](Real) { return Vec<2>(0.0, 0.0); });  // at rest: |v|max unchanged
   EXPECT_DOUBLE_EQ(solid->stable_dt(), dt_elastic);
+}
+
+// The work of a velocity constraint (SolidTotals::constraint_work_j, the energy that prescribed
+// motion puts in, which the energy check of the run budgets for): a rigid body held at V against an
+// external force f per particle and gravity does W = -N (f + m g) . V t exactly.
+TEST(RigidBody, ConstraintWorkOfAPrescribedBodyIsMinusForceTimesVelocity) {
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.04), l0);
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -9.81, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  const Vec<2> V(0.5, -30.0), f(2.0, 7.0);
+  solid->prescribe_velocity([](const Vec<2>&, std::int32_t) { return true; }, [V](Real) { return V; });
+  auto fe = ps[solid->external_force_field()];
+  const Range s = ps.range(Kind::Solid);
+  for (Index i = s.begin; i < s.end; ++i) fe[i] = f;
+  const Real dt = 1e-4;
+  for (int k = 0; k < 10; ++k) (void)solid->advance(dt);
+  const Real m = 1000.0 * l0 * l0;
+  const Vec<2> g(0.0, -9.81);
+  const Real expected = -static_cast<Real>(s.size()) * (f + m * g).dot(V) * 10 * dt;
+  EXPECT_NEAR(solid->totals().constraint_work_j, expected, 1e-10 * std::abs(expected));  // m |V|^2 terms cancel
+  EXPECT_EQ(solid->totals().load_work_j, 0.0);
+}
+
+// An elastic bar whose left end is pulled at constant speed: everything the bar gains (kinetic +
+// strain + hourglass energy) came through the constraint, E(t) - E(0) = W_constraint, to the
+// integrator's error.
+TEST(RigidBody, ConstraintWorkEqualsTheEnergyAnElasticBarGains) {
+  const Real l0 = 0.005;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.02), l0);
+  auto solid = test::make_solid<2>(ps, l0);
+  const auto e0 = solid->totals();
+  solid->prescribe_velocity([](const Vec<2>& X, std::int32_t) { return X.x() < 0.01; },
+                            [](Real) { return Vec<2>(-0.2, 0.0); });
+  const Real ke_prescribed = solid->totals().kinetic_energy_j - e0.kinetic_energy_j;  // set at once, not work
+  for (int k = 0; k < 400; ++k) (void)solid->advance(solid->stable_dt());
+  const auto e = solid->totals();
+  const Real gained = e.mechanical_energy_j() - e0.mechanical_energy_j() - ke_prescribed;
+  EXPECT_GT(e.constraint_work_j, 0);
+  EXPECT_GT(e.strain_energy_j, 0.1 * e.constraint_work_j) << "the pull has stretched the bar";
+  std::printf("[constraint work] W %.6e J/m, gained %.6e J/m, strain %.3e J/m\n", e.constraint_work_j, gained, e.strain_energy_j);
+  EXPECT_NEAR(gained, e.constraint_work_j, 0.005 * e.constraint_work_j);  // measured 3e-4
 }
 
 }  // namespace

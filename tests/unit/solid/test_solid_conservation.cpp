@@ -130,6 +130,14 @@ TEST(SolidConservation, LoadIsSharedAndRamped) {
   solid->advance_substeps(n, dt);
   const Real T = n * dt;
   EXPECT_NEAR(solid->totals().linear_momentum_kg_m_s.y(), -3.0 * T * T / (2 * ramp), 1e-10 * 3.0 * T);
+  // The load's work (budgeted by the run's energy check) is all the external work here, and what the
+  // body gained: kinetic energy P^2 / (2 M) of the rigid translation.
+  const SolidTotals<2> t = solid->totals();
+  EXPECT_GT(t.load_work_j, 0);
+  EXPECT_NEAR(t.load_work_j, t.external_work_j, 1e-12 * t.external_work_j);
+  const Real M = 30 * 1000.0 * l0 * l0;
+  // (measured 1.2 % apart over these few sub-steps: the work sums F . dx with the ramp at mid-step)
+  EXPECT_NEAR(t.load_work_j, t.linear_momentum_kg_m_s.squaredNorm() / (2 * M), 0.03 * t.load_work_j);
 }
 
 // Particles may be reordered between calls (kinds stay contiguous): the solid notices (ids) and
