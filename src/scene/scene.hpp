@@ -102,6 +102,19 @@ struct OutputSpec {
   friend bool operator==(const OutputSpec&, const OutputSpec&) = default;
 };
 
+/// Blow-up detection ([health] table, optional): limits checked after every step; breaking one stops
+/// the run with exit code 3 (NumericalFailure, docs/reliability.md).
+struct HealthSpec {
+  /// n*/n0 above which a fluid particle that is not isolated counts as particles piled onto each
+  /// other (every validated case stays below 1.4).
+  Real max_number_density_ratio = 3.0;
+  /// E(t) / (E(0) + W_in(t)) above which the run has gained energy it cannot have: E mechanical
+  /// energy above the lowest point of the domain, W_in the work of prescribed motion and loads.
+  Real max_energy_ratio = 10.0;
+
+  friend bool operator==(const HealthSpec&, const HealthSpec&) = default;
+};
+
 struct TimeStepSpec {
   Real courant_number = 0.2;         ///< C in dt <= C l0 / |u|max
   Real acceleration_factor = 0.25;   ///< c in dt <= c sqrt(l0 / |a|max)
@@ -200,6 +213,7 @@ struct Scene {
   std::vector<LoadSpec> loads;
   std::vector<ProbeSpec> probes;
   OutputSpec output;
+  HealthSpec health;
   std::string resolved_toml;        ///< the scene with every default filled in, as TOML text
 
   friend bool operator==(const Scene&, const Scene&) = default;

@@ -48,9 +48,9 @@ const MaterialSpec* find_material(const Scene& scene, const std::string& name) {
 
 namespace {
 
-constexpr std::array<std::string_view, 13> kTables = {"simulation", "domain", "time_step", "mps",        "fluid",
+constexpr std::array<std::string_view, 14> kTables = {"simulation", "domain", "time_step", "mps",        "fluid",
                                                       "solid",      "material", "body",    "probe",      "constraint",
-                                                      "load",       "output",   "coupling"};
+                                                      "load",       "output",   "coupling", "health"};
 
 // Axis-aligned box in `dimension` components (the rest unused).
 struct Box {
@@ -479,6 +479,7 @@ Scene Parser::build(const toml::table& root) {
   if (const auto* t = root.get_as<toml::table>("solid")) apply_table(*t, schema_.solid, scene.solid, "solid.");
   if (const auto* t = root.get_as<toml::table>("coupling")) apply_table(*t, schema_.coupling, scene.coupling, "coupling.");
   if (const auto* t = root.get_as<toml::table>("output")) apply_table(*t, schema_.output, scene.output, "output.");
+  if (const auto* t = root.get_as<toml::table>("health")) apply_table(*t, schema_.health, scene.health, "health.");
 
   if (const auto* mats = root.get_as<toml::table>("material")) {
     for (auto&& [key, node] : *mats) {
@@ -987,6 +988,8 @@ std::string resolved_scene_toml(const Scene& scene) {
   }
   out << "\n[output]\n";
   emit_keys(out, schema.output, scene.output, dim);
+  out << "\n[health]\n";
+  emit_keys(out, schema.health, scene.health, dim);
   return out.str();
 }
 

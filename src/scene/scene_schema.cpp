@@ -394,12 +394,26 @@ TableSchema<OutputSpec> output_keys() {
           }};
 }
 
+TableSchema<HealthSpec> health_keys() {
+  using S = HealthSpec;
+  return {"health", "Blow-up detection (docs/reliability.md): limits checked after every step besides finite values, the "
+                    "domain, PPE convergence and det F > 0; breaking one stops the run with exit code 3.",
+          {
+              number<S>("max_number_density_ratio", &S::max_number_density_ratio, "", bounds::gt(1),
+                        "Largest n*/n0 of a fluid particle that is not isolated: above it particles have piled onto "
+                        "each other (validated cases stay below 1.4)."),
+              number<S>("max_energy_ratio", &S::max_energy_ratio, "", bounds::gt(1),
+                        "Largest E(t) / (E(0) + W_in(t)): E the mechanical energy of fluid and solid above the lowest "
+                        "point of the domain, W_in the work done by prescribed motion and loads since the start."),
+          }};
+}
+
 }  // namespace
 
 SceneSchema make_scene_schema() {
   return {simulation_keys(), domain_keys(),  time_step_keys(),  mps_keys(),  fluid_keys(), solid_keys(),
           material_keys(),   body_keys(),    probe_keys(),      constraint_keys(), load_keys(),  output_keys(),
-          coupling_keys()};
+          coupling_keys(),   health_keys()};
 }
 
 std::vector<MaterialSpec> material_presets() {
@@ -642,6 +656,7 @@ std::string scene_schema_markdown() {
   markdown_rows(out, s.constraint, "constraint[].");
   markdown_rows(out, s.load, "load[].");
   markdown_rows(out, s.output, "output.");
+  markdown_rows(out, s.health, "health.");
   return out.str();
 }
 

@@ -140,6 +140,7 @@ struct SceneSchema {
   TableSchema<LoadSpec> load;          ///< each [[load]]
   TableSchema<OutputSpec> output;
   TableSchema<CouplingSpec> coupling;
+  TableSchema<HealthSpec> health;
 };
 
 /// Builds the schema (cheap; the parser builds one per parse, so there is no global state).
