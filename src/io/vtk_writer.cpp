@@ -201,7 +201,8 @@ VtkSeriesWriter<Dim> VtkSeriesWriter<Dim>::resume(std::filesystem::path out_dir,
 }
 
 template <int Dim>
-void VtkSeriesWriter<Dim>::write(const ParticleSystem<Dim>& particles, Real time_s, std::int64_t step) {
+void write_vtu_file(const std::filesystem::path& path, const ParticleSystem<Dim>& particles, Real time_s,
+                    std::int64_t step) {
   const FieldRegistry& reg = particles.fields();
   const auto n = static_cast<vtkIdType>(particles.size());
 
@@ -258,8 +259,7 @@ void VtkSeriesWriter<Dim>::write(const ParticleSystem<Dim>& particles, Real time
   grid->GetFieldData()->AddArray(step_value);
   grid->GetFieldData()->AddArray(units);
 
-  const std::string rel = "vtk/" + file_name_for(next_index_);
-  write_file_atomically(out_dir_ / rel, [&](const std::filesystem::path& tmp) {
+  write_file_atomically(path, [&](const std::filesystem::path& tmp) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetInputData(grid);
     writer->SetFileName(tmp.c_str());
@@ -268,9 +268,14 @@ void VtkSeriesWriter<Dim>::write(const ParticleSystem<Dim>& particles, Real time
     writer->SetCompressorTypeToZLib();
     writer->SetHeaderTypeToUInt64();
     if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-      throw std::runtime_error("VTK failed to write '" + (out_dir_ / rel).string() + "'");
+      throw std::runtime_error("VTK failed to write '" + path.string() + "'");
   });
+}
 
+template <int Dim>
+void VtkSeriesWriter<Dim>::write(const ParticleSystem<Dim>& particles, Real time_s, std::int64_t step) {
+  const std::string rel = "vtk/" + file_name_for(next_index_);
+  write_vtu_file<Dim>(out_dir_ / rel, particles, time_s, step);
   entries_.push_back({time_s, rel});
   ++next_index_;
   write_pvd();
@@ -289,6 +294,8 @@ void VtkSeriesWriter<Dim>::write_pvd() const {
   write_file_atomically(pvd_path(), xml);
 }
 
+template void write_vtu_file<2>(const std::filesystem::path&, const ParticleSystem<2>&, Real, std::int64_t);
+template void write_vtu_file<3>(const std::filesystem::path&, const ParticleSystem<3>&, Real, std::int64_t);
 template class VtkSeriesWriter<2>;
 template class VtkSeriesWriter<3>;
 

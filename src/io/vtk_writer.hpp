@@ -39,6 +39,11 @@ struct VtkSeriesEntry {
 /// Throws std::runtime_error naming the file if it cannot be read or a DataSet is malformed.
 [[nodiscard]] std::vector<VtkSeriesEntry> read_pvd_entries(const std::filesystem::path& pvd);
 
+/// Write one .vtu file of `particles`, in the format of the series files below, atomically.
+template <int Dim>
+void write_vtu_file(const std::filesystem::path& path, const ParticleSystem<Dim>& particles, Real time_s,
+                    std::int64_t step);
+
 template <int Dim>
 class VtkSeriesWriter {
  public:

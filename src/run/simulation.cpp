@@ -5,6 +5,7 @@
 #include "core/numerical_failure.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "fluid/ppe_role.hpp"
 #include "fluid/projection_fluid.hpp"
 #include "interface/coupled_step.hpp"
 #include "io/checkpoint.hpp"
@@ -16,6 +17,7 @@
 #include "run/probes.hpp"
 #include "run/progress.hpp"
 #include "run/run_statistics.hpp"
+#include "run/state_snapshot.hpp"
 #include "solid/elastic_solid.hpp"
 
 #include <algorithm>
@@ -105,11 +107,15 @@ class Simulation {
       restore_checkpoint(options_.restart_from);  // the state, probes and VTK series at the checkpoint
       probe_table_.write_atomically(options_.out_dir / "probes.csv");
     }
+    start_energy_budget();  // E(0), W_in(0) of this run (since the restart, after one)
     try {
       while (!schedule_.finished(time_s_)) {
         const Real dt = choose_dt();
+        keep_last_good_state();
+        failing_step_end_s_ = time_s_ + dt;
         advance(dt);
         check_health();
+        last_dt_ = dt;
         if (probe_schedule_.due(time_s_)) sample_probes();
         if (schedule_.due(time_s_)) write_output();
         if (checkpoint_schedule_.due(time_s_)) write_checkpoint(dt);
@@ -123,9 +129,9 @@ class Simulation {
                                "; checkpoint " + ckpt.string() + " (continue with --restart " + ckpt.string() + ")");
         }
       }
-    } catch (const NumericalFailure&) {
+    } catch (const NumericalFailure& failure) {
       progress.finish();
-      write_output();  // the failing state, for inspection in ParaView
+      write_failure_output(failure);  // the last good state and the failing one, for inspection
       write_summary("numerical_failure", progress.wall_seconds());
       throw;
     }
@@ -174,8 +180,15 @@ class Simulation {
     stats_.record_step(dt);
   }
 
+  /// The health checks after every step (docs/reliability.md): each throws NumericalFailure.
+  void check_health() {
+    check_finite_and_inside();
+    check_number_density();
+    check_energy();
+  }
+
   /// Every step: positions, velocities and pressures finite; no particle leaves the domain.
-  void check_health() const {
+  void check_finite_and_inside() const {
     const auto x = particles_[particles_.position];
     const auto u = particles_[particles_.velocity];
     const auto p = particles_[particles_.pressure];
@@ -198,6 +211,104 @@ class Simulation {
     throw NumericalFailure(site, "particle left the domain", lim.str());
   }
 
+  /// FailureSite of particle i at the current time and step.
+  FailureSite site_of(Index i) const {
+    return FailureSite{time_s_, step_, static_cast<std::int64_t>(i), particles_[particles_.id][i],
+                       std::string(kind_name(particles_[particles_.kind][i])),
+                       format_position<Dim>(particles_[particles_.position][i])};
+  }
+
+  /// Every step with a fluid: no fluid particle that is not isolated has n*/n0 above
+  /// health.max_number_density_ratio (particles piled onto each other; n* of this step's
+  /// free-surface detection, at the predicted positions).
+  void check_number_density() const {
+    const Real limit = scene_.health.max_number_density_ratio;
+    if (!fluid_ || !(last_max_number_density_ratio_ > limit)) return;
+    const Range fl = particles_.range(Kind::Fluid);
+    const auto n = particles_[particles_.number_density];
+    const auto role = particles_[fluid_->ppe_role_field()];
+    const Real n0 = fluid_->reference().number_density.n0;
+    Index i = fl.begin;  // the smallest index over the limit (a serial scan, only on failure)
+    while (i < fl.end && !(role[i] != static_cast<std::uint8_t>(PpeRole::Isolated) && n[i] / n0 > limit)) ++i;
+    if (i == fl.end) return;
+    std::ostringstream what, lim;
+    what << "particles piled onto each other: number density n*/n0 = " << n[i] / n0;
+    lim << "n*/n0 <= " << limit << " for fluid particles that are not isolated (health.max_number_density_ratio)";
+    throw NumericalFailure(site_of(i), what.str(), lim.str());
+  }
+
+  /// Mechanical energy of fluid and solid [J; 2D: J/m]: kinetic + gravitational potential above the
+  /// lowest point of the domain, sum m (|u|^2 / 2 + |g| (h - h_min)), + the solid's strain and
+  /// hourglass energy. E >= 0.
+  Real mechanical_energy() const {
+    const auto x = particles_[particles_.position];
+    const auto u = particles_[particles_.velocity];
+    const auto body = particles_[particles_.body];
+    const Vec<Dim> g = to_vec<Dim>(scene_.gravity_m_s2);
+    const Real gn = g.norm();
+    const Vec<Dim> up = gn > 0 ? Vec<Dim>(-g / gn) : Vec<Dim>::Zero();
+    // h_min: the lowest corner of the domain box along "up".
+    Real h_min = 0;
+    for (int d = 0; d < Dim; ++d)
+      h_min += up[d] * (up[d] > 0 ? scene_.domain_min_m[static_cast<std::size_t>(d)]
+                                  : scene_.domain_max_m[static_cast<std::size_t>(d)]);
+    const Index end = particles_.range(Kind::Solid).end;  // fluid and solid: the moving particles
+    Real e = reduce_sum<Real>(0, end, 0.0, [&](Index i) {
+      const auto b = static_cast<std::size_t>(body[i]);
+      const Real m = b < masses_.size() ? masses_[b] : 0.0;
+      return m * (0.5 * u[i].squaredNorm() + gn * std::max(Real{0}, up.dot(x[i]) - h_min));
+    });
+    if (solid_) e += last_solid_totals_.strain_energy_j + last_solid_totals_.hourglass_energy_j;
+    return e;
+  }
+
+  /// Work that can enter fluid and solid since t = 0 [J; 2D: J/m]: that of the velocity constraints
+  /// (prescribed motion, moving supports) and of the loads.
+  Real work_in() const {
+    return solid_ ? last_solid_totals_.constraint_work_j + last_solid_totals_.load_work_j : 0.0;
+  }
+
+  void start_energy_budget() {
+    masses_ = particle_masses();
+    if (solid_) last_solid_totals_ = solid_->totals();
+    energy_initial_j_ = mechanical_energy();
+    last_energy_j_ = energy_initial_j_;
+    work_in_initial_j_ = work_in();
+    const Real gn = to_vec<Dim>(scene_.gravity_m_s2).norm();
+    const Index end = particles_.range(Kind::Solid).end;
+    const auto body = particles_[particles_.body];
+    Real mass = 0;
+    for (Index i = 0; i < end; ++i) {
+      const auto b = static_cast<std::size_t>(body[i]);
+      mass += b < masses_.size() ? masses_[b] : 0.0;
+    }
+    energy_floor_j_ = mass * gn * scene_.particle_spacing_m;  // every particle one l0 higher
+  }
+
+  /// Every step: E(t) <= health.max_energy_ratio (E(0) + W_in(t) - W_in(0)). Off while the budget is
+  /// below M |g| l0 and that is 0 (a scene at rest without gravity).
+  void check_energy() {
+    const Real e = mechanical_energy();
+    const Real budget = std::max(energy_initial_j_ + work_in() - work_in_initial_j_, energy_floor_j_);
+    last_energy_j_ = e;
+    if (!(budget > 0)) return;
+    max_energy_ratio_ = std::max(max_energy_ratio_, e / budget);
+    const Real limit = scene_.health.max_energy_ratio;
+    if (e <= limit * budget) return;
+    // Name the fastest moving particle (the smallest index among equals).
+    const auto u = particles_[particles_.velocity];
+    const Index end = particles_.range(Kind::Solid).end;
+    const Real umax = reduce_max(0, end, [&](Index i) { return u[i].norm(); }, 0.0);
+    Index i = 0;
+    while (i + 1 < end && u[i].norm() < umax) ++i;
+    std::ostringstream what, lim;
+    what << "energy growth: mechanical energy " << e << " J = " << e / budget << " x (E(0) + W_in) = " << budget
+         << " J (fastest particle, |u| = " << umax << " m/s)";
+    lim << "E <= " << limit << " (E(0) + W_in) (health.max_energy_ratio)";
+    if (end == 0) throw NumericalFailure(FailureSite{time_s_, step_, -1, -1, "", ""}, what.str(), lim.str());
+    throw NumericalFailure(site_of(i), what.str(), lim.str());
+  }
+
   /// Solver statistics of one fluid step into summary.json figures, the profile and the progress line.
   void record(const FluidStepStats& f) {
     stats_.record("ppe_iterations", f.ppe_iterations);
@@ -209,6 +320,7 @@ class Simulation {
     stats_.record("stabilised", f.stabilised_count);
     stats_.record("min_number_density_ratio", f.min_number_density_ratio);
     stats_.record("max_number_density_ratio", f.max_number_density_ratio);
+    last_max_number_density_ratio_ = f.max_number_density_ratio;
     stats_.record_fluid_volume(f.mean_inner_number_density_ratio);
     stats_.record("max_speed_m_s", f.max_speed_m_s);
     stats_.add_time("neighbor_search", f.timings.neighbor_search_s);
@@ -289,6 +401,7 @@ class Simulation {
                              "det F > 0 at every solid particle");
     }
     const SolidTotals<Dim> t = solid_->totals();
+    last_solid_totals_ = t;
     const Real e = t.mechanical_energy_j();
     solid_energy_.add(e);
     solid_balance_error_ = std::max(solid_balance_error_,
@@ -393,6 +506,48 @@ class Simulation {
 
   std::filesystem::path write_checkpoint(Real dt) {
     const ProfileTimer timer{stats_, "output"};
+    return checkpoints_->write(particles_, checkpoint_state(dt));
+  }
+
+  /// Before every step: the state of the last good step (every particle field and the models'
+  /// history), which a NumericalFailure in the step writes (write_failure_output).
+  void keep_last_good_state() {
+    const ProfileTimer timer{stats_, "last_good_state"};
+    last_good_state_ = checkpoint_state(last_dt_);
+    last_good_fields_.take(particles_.fields());
+  }
+
+  /// After a NumericalFailure: the failing state to failure_state.vtu; the last good state (before
+  /// the failing step) as the last frame of the VTK series and as the checkpoint
+  /// failure_last_good.h5; then the failing state back in the particles (for summary.json).
+  void write_failure_output(const NumericalFailure& failure) {
+    const ProfileTimer timer{stats_, "output"};
+    failure_message_ = failure.what();
+    const bool completed_step = step_ > last_good_state_.step;  // the failure came from check_health
+    failing_time_s_ = completed_step ? time_s_ : failing_step_end_s_;
+    failing_step_ = last_good_state_.step + 1;
+    if (solid_) solid_->update_output_fields();
+    write_vtu_file<Dim>(options_.out_dir / "failure_state.vtu", particles_, failing_time_s_, failing_step_);
+    if (!last_good_fields_.taken()) return;
+    FieldSnapshot failing;
+    failing.take(particles_.fields());
+    last_good_fields_.restore(particles_.fields());
+    if (solid_) solid_->update_output_fields();
+    last_good_vtk_.clear();
+    if (scene_.output.vtk) {
+      if (vtk_->entries().empty() || vtk_->entries().back().time_s != last_good_state_.time_s)
+        vtk_->write(particles_, last_good_state_.time_s, last_good_state_.step);
+      last_good_vtk_ = vtk_->entries().back().file;
+    }
+    mpsfsi::write_checkpoint<Dim>(options_.out_dir / "failure_last_good.h5", particles_, last_good_state_);
+    failing.restore(particles_.fields());
+    if (solid_) solid_->update_output_fields();
+    probe_table_.write_atomically(options_.out_dir / "probes.csv");
+  }
+
+  /// The checkpoint of the current state: time, step, the models' history outside the particle
+  /// fields (written into the restart_* fields and the scalars; see restore_checkpoint).
+  CheckpointState checkpoint_state(Real dt) {
     CheckpointState state;
     state.time_s = time_s_;
     state.step = step_;
@@ -409,6 +564,8 @@ class Simulation {
       const auto is = solid_->integrator_state();
       state.scalars["solid_time_s"] = is.time_s;
       state.scalars["solid_external_work_j"] = is.external_work_j;
+      state.scalars["solid_constraint_work_j"] = is.constraint_work_j;
+      state.scalars["solid_load_work_j"] = is.load_work_j;
       state.integers["solid_substeps"] = is.substeps;
       state.integers["run_solid_substeps"] = solid_substeps_;
       auto w = particles_[solid_work_field_];
@@ -428,7 +585,7 @@ class Simulation {
       }
     }
     for (const auto& [name, value] : probes_.accumulators()) state.scalars[name] = value;
-    return checkpoints_->write(particles_, state);
+    return state;
   }
 
   /// Continue from a checkpoint of this scene: particle fields, the models' history, the clocks,
@@ -459,6 +616,7 @@ class Simulation {
     };
     time_s_ = state.time_s;
     step_ = state.step;
+    last_dt_ = state.dt_s;
     const Range s = particles_.range(Kind::Solid);
     if (fluid_) {
       fluid_->set_clock(scalar("fluid_time_s"), integer("fluid_steps"));
@@ -468,6 +626,8 @@ class Simulation {
       typename ElasticSolid<Dim>::IntegratorState is;
       is.time_s = scalar("solid_time_s");
       is.external_work_j = scalar("solid_external_work_j");
+      is.constraint_work_j = scalar("solid_constraint_work_j");
+      is.load_work_j = scalar("solid_load_work_j");
       is.substeps = integer("solid_substeps");
       const auto w = particles_[solid_work_field_];
       is.work_j.assign(w.begin() + s.begin, w.begin() + s.end);
@@ -522,7 +682,39 @@ class Simulation {
     s.set("threads", thread_count());
     if (solid_) s.set("solid", solid_summary());
     if (coupled_) s.set("coupling", coupling_summary());
+    s.set("health", health_summary());
+    if (status == "numerical_failure") s.set("failure", failure_summary());
     write_json_atomically(options_.out_dir / "summary.json", s);
+  }
+
+  /// summary.json "health": the limits of the blow-up checks and how close the run came to them.
+  JsonValue health_summary() const {
+    JsonValue h = JsonValue::object();
+    h.set("max_number_density_ratio_limit", scene_.health.max_number_density_ratio);
+    h.set("max_energy_ratio_limit", scene_.health.max_energy_ratio);
+    h.set("energy_ratio_max", max_energy_ratio_);  // max over steps of E(t) / (E(0) + W_in(t))
+    h.set("energy_initial_J", energy_initial_j_);
+    h.set("energy_final_J", last_energy_j_);
+    h.set("work_in_J", work_in() - work_in_initial_j_);
+    return h;
+  }
+
+  /// summary.json "failure": the message and the files written for inspection.
+  JsonValue failure_summary() const {
+    JsonValue f = JsonValue::object();
+    f.set("message", failure_message_);
+    JsonValue good = JsonValue::object();
+    good.set("time_s", last_good_state_.time_s);
+    good.set("step", last_good_state_.step);
+    good.set("checkpoint", std::string("failure_last_good.h5"));
+    if (!last_good_vtk_.empty()) good.set("vtk", last_good_vtk_);
+    f.set("last_good_state", good);
+    JsonValue bad = JsonValue::object();
+    bad.set("time_s", failing_time_s_);
+    bad.set("step", failing_step_);
+    bad.set("vtk", std::string("failure_state.vtu"));
+    f.set("failing_state", bad);
+    return f;
   }
 
   /// Mass of one particle of each body: rho l0^d (fluid density, or the solid's material density).
@@ -564,6 +756,18 @@ class Simulation {
   RunStatistics<Dim> stats_;
   Real time_s_ = 0;
   std::int64_t step_ = 0;
+  Real last_dt_ = 0;
+  // Blow-up checks (check_health) and the last good state.
+  std::vector<Real> masses_;  ///< mass of one particle of each body
+  SolidTotals<Dim> last_solid_totals_;
+  Real last_max_number_density_ratio_ = 1;
+  Real energy_initial_j_ = 0, work_in_initial_j_ = 0, energy_floor_j_ = 0, last_energy_j_ = 0;
+  Real max_energy_ratio_ = 0;
+  CheckpointState last_good_state_;
+  FieldSnapshot last_good_fields_;
+  Real failing_step_end_s_ = 0, failing_time_s_ = 0;
+  std::int64_t failing_step_ = 0;
+  std::string failure_message_, last_good_vtk_;
 };
 
 }  // namespace

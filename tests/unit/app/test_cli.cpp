@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The mpsfsi command line, run as a real child process: exit codes, messages, output files.
+#include "core/particles.hpp"
+#include "io/checkpoint.hpp"
+#include "io/vtk_writer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -193,16 +198,67 @@ direction = [0.0, 1.0]
 
 // A run that blows up stops with exit code 3, a message naming time, step, particle and limit, and
 // leaves the failing state for inspection (summary.json status "numerical_failure", a VTK frame).
-TEST(Cli, NumericalFailureExitsThreeWithADiagnosis) {
-  const fs::path dir = fresh_dir("blowup");
+// A blow-up stops the run with exit code 3 and a message naming the check and its limit, and leaves
+// the last good state (the step before the failure) for inspection: failure_last_good.h5, a
+// checkpoint whose values are finite and inside the domain, also the last frame of the VTK series;
+// the failing state in failure_state.vtu; summary.json names both.
+static void expect_blow_up_diagnosis(const std::string& name, const std::string& args, const std::string& what,
+                              const std::string& limit, bool vtk) {
+  SCOPED_TRACE(name);
+  const fs::path dir = fresh_dir(name);
   const fs::path out = dir / "out";
-  const Result r = run_cli("run " + std::string(MPSFSI_SOURCE_DIR) + "/examples/dam_break/scene.toml --quiet --threads 1 "
-                           "--out " + out.string() + " \"--set=simulation.gravity_m_s2=[0.0,-1.0e7]\"");
+  const Result r = run_cli("run " + args + " --quiet --threads 1 --out " + out.string());
   EXPECT_EQ(r.code, 3) << r.output;
-  for (const char* word : {"t = ", "step", "particle", "limit"}) EXPECT_NE(r.output.find(word), std::string::npos) << r.output;
-  EXPECT_NE(read_file(out / "summary.json").find("\"status\": \"numerical_failure\""), std::string::npos);
-  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_000001.vtu"));  // the failing state after the t = 0 frame
+  for (const std::string& word : {std::string("t = "), std::string("step"), std::string("particle"),
+                                  std::string("limit"), what, limit})
+    EXPECT_NE(r.output.find(word), std::string::npos) << word << " in: " << r.output;
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"numerical_failure\""), std::string::npos);
+  EXPECT_NE(summary.find("\"checkpoint\": \"failure_last_good.h5\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"vtk\": \"failure_state.vtu\""), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(out / "failure_state.vtu"));
+  // The step of the failure: "..., step N: " in the message.
+  const auto at = r.output.find(", step ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const long failed_step = std::stol(r.output.substr(at + 7));
+  const fs::path good = out / "failure_last_good.h5";
+  ASSERT_TRUE(fs::exists(good));
+  const mpsfsi::CheckpointInfo info = mpsfsi::inspect_checkpoint(good);
+  EXPECT_EQ(info.state.step, failed_step - 1) << "the last good state is one step before the failure";
+  EXPECT_GT(info.state.dt_s, 0);
+  mpsfsi::ParticleSystem<2> ps;
+  (void)mpsfsi::read_checkpoint<2>(good, ps);
+  ASSERT_GT(ps.size(), 0);
+  const auto x = ps[ps.position];
+  const auto u = ps[ps.velocity];
+  const auto p = ps[ps.pressure];
+  for (mpsfsi::Index i = 0; i < ps.size(); ++i)
+    ASSERT_TRUE(x[i].allFinite() && u[i].allFinite() && std::isfinite(p[i])) << "particle " << i;
+  if (vtk) {
+    const auto entries = mpsfsi::read_pvd_entries(out / "particles.pvd");
+    ASSERT_FALSE(entries.empty());
+    EXPECT_EQ(entries.back().time_s, info.state.time_s) << "the series ends with the last good state";
+  }
   fs::remove_all(dir);
+}
+
+TEST(Cli, NumericalFailureExitsThreeWithADiagnosis) {
+  const std::string dam_break = std::string(MPSFSI_SOURCE_DIR) + "/examples/dam_break/scene.toml";
+  // Dam break under 10^6 g: the column slams into the floor and particles pile onto each other
+  // (n*/n0 = 3.08 at step 12 against the limit 3) ...
+  expect_blow_up_diagnosis("pileup", dam_break + " \"--set=simulation.gravity_m_s2=[0.0,-1.0e7]\"",
+                           "piled onto each other", "health.max_number_density_ratio", true);
+  // ... and without that check they go through the floor and leave the domain.
+  expect_blow_up_diagnosis("domain", dam_break + " \"--set=simulation.gravity_m_s2=[0.0,-1.0e7]\" "
+                           "--set health.max_number_density_ratio=1e9",
+                           "particle left the domain", "domain (", true);
+  // Elastic plate with a hourglass stiffness (alpha = 5) that the solid step does not allow for:
+  // the sub-steps are unstable and the energy grows 60-fold within 13 steps, long before a
+  // particle inverts (measured: E(t) / E(0) <= 1.00001 with the example's alpha = 0.1).
+  expect_blow_up_diagnosis("energy", std::string(MPSFSI_SOURCE_DIR) + "/examples/oscillating_plate/scene.toml "
+                           "--set solid.hourglass_coefficient=5 --set solid.time_step_safety=1.0 "
+                           "--set time_step.max_dt_s=1e-4 --set output.vtk=false",
+                           "energy growth", "health.max_energy_ratio", false);
 }
 
 // time_step.reference_speed_m_s: dt <= C l0 / U even where the particles are still slow (at rest at
