@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <sstream>
 
 namespace mpsfsi {
@@ -397,9 +398,12 @@ class Simulation {
     stats_.record("solid_min_jacobian", st.min_jacobian);
     stats_.add_time("solid", st.wall_s);
     if (!(st.min_jacobian > 0)) {
-      FailureSite site{time_s_, step_, -1, -1, "solid", ""};
-      throw NumericalFailure(site, "inverted solid particle (det F = " + std::to_string(st.min_jacobian) + ")",
-                             "det F > 0 at every solid particle");
+      const FailureSite site = st.min_jacobian_particle >= 0 ? site_of(st.min_jacobian_particle)
+                                                             : FailureSite{time_s_, step_, -1, -1, "solid", ""};
+      std::ostringstream what;
+      what << "inverted solid particle (det F = " << std::setprecision(4) << st.min_jacobian
+           << "; solid sub-step " << st.substep_dt_s << " s)";
+      throw NumericalFailure(site, what.str(), "det F > 0 at every solid particle");
     }
     const SolidTotals<Dim> t = solid_->totals();
     last_solid_totals_ = t;

@@ -355,6 +355,16 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
     return std::isfinite(j) ? -j : std::numeric_limits<Real>::infinity();
   });
   if (N == 0) st.min_jacobian = 1;
+  if (!(st.min_jacobian > 0)) {  // name the worst particle (serial: only on the way to a failure)
+    Index worst = 0;
+    Real worst_j = std::numeric_limits<Real>::infinity();
+    for (Index k = 0; k < N; ++k) {
+      const Real j = F_[k].determinant();
+      const Real key = std::isfinite(j) ? j : -std::numeric_limits<Real>::infinity();
+      if (key < worst_j) worst_j = key, worst = k;
+    }
+    st.min_jacobian_particle = b + worst;
+  }
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return st;
 }

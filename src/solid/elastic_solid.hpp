@@ -43,6 +43,7 @@ struct SolidStepStats {
   Real substep_dt_s = 0;
   Real max_speed_m_s = 0;     ///< max |v| over the solid after the step
   Real min_jacobian = 1;      ///< min det F after the step (<= 0: an inverted particle)
+  Index min_jacobian_particle = -1;  ///< container index of a particle with det F <= 0 (or non-finite), else -1
   Real wall_s = 0;            ///< wall-clock time of the call
 };
 

@@ -180,3 +180,28 @@ TEST(SolidConservation, ReorderingBetweenCallsRebuildsTheReference) {
 
 }  // namespace
 }  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// A solid step far above the stability limit inverts particles: the step reports det F <= 0 and
+// names a particle of the solid whose det F is that minimum (the failure message uses it).
+TEST(SolidStability, StepAboveTheLimitNamesAnInvertedParticle) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>::Zero(), Vec<2>(0.1, 0.05), l0, 0.1, 5);
+  auto solid = test::make_solid<2>(ps, l0, SolidParams{});
+  const Real dt = solid->stable_dt();
+  const SolidStepStats ok = solid->advance_substeps(10, dt);
+  EXPECT_GT(ok.min_jacobian, 0);
+  EXPECT_EQ(ok.min_jacobian_particle, -1);
+  const SolidStepStats bad = solid->advance_substeps(40, 25 * dt);  // 25 x the limit: blows up
+  ASSERT_FALSE(bad.min_jacobian > 0);
+  const Range s = ps.range(Kind::Solid);
+  EXPECT_GE(bad.min_jacobian_particle, s.begin);
+  EXPECT_LT(bad.min_jacobian_particle, s.end);
+}
+
+}  // namespace
+}  // namespace mpsfsi
