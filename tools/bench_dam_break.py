@@ -95,10 +95,10 @@ def main():
             print(f"done: {nf} fluid particles, {threads} thread(s): {rows[-1]['us_per_particle_step']:.2f} us/particle-step",
                   file=sys.stderr)
 
+    print(f"model: {args.model}\n")
     print("| fluid particles | all particles | l0 [mm] | threads | simulated [s] | steps | PPE its mean / max | "
           "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step / run CPU | simulated s per wall s | "
           "peak RSS per particle [KiB] | load |")
-    print(f"model: {args.model}")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['fluid']:,} | {r['total']:,} | {r['l0_mm']:.3f} | {r['threads']} | {r['t_end']:g} | {r['steps']} | "
