@@ -19,6 +19,15 @@ option(MPSFSI_BUILD_TESTS "Build the unit and validation tests" ON)
 option(MPSFSI_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(MPSFSI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(MPSFSI_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
+# Precompiled Eigen / standard-library (and, for the tests, GoogleTest) headers per target: they
+# make a cold build cheaper (the asan preset, run by CI); off elsewhere, where ccache does the job
+# (ccache does not cache compilations that use a precompiled header without extra settings).
+option(MPSFSI_PRECOMPILED_HEADERS "Precompile the common third-party headers of each target" OFF)
+function(mpsfsi_precompile target)
+  if(MPSFSI_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE <Eigen/Dense> <algorithm> <cmath> <string> <vector> ${ARGN})
+  endif()
+endfunction()
 
 include(GNUInstallDirs)
 
@@ -60,6 +69,7 @@ function(mpsfsi_layer name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mpsfsi>)
   target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE $<BUILD_INTERFACE:mpsfsi_warnings>)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  mpsfsi_precompile(${name})
 endfunction()
 
 mpsfsi_layer(mpsfsi_core DIRS core DEPS Eigen3::Eigen OpenMP::OpenMP_CXX nanoflann::nanoflann)
@@ -89,6 +99,7 @@ target_include_directories(mpsfsi_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY
 add_executable(mpsfsi_app ${PROJECT_SOURCE_DIR}/src/app/main.cpp)
 set_target_properties(mpsfsi_app PROPERTIES OUTPUT_NAME mpsfsi)
 target_link_libraries(mpsfsi_app PRIVATE mpsfsi::mpsfsi CLI11::CLI11 mpsfsi_warnings)
+mpsfsi_precompile(mpsfsi_app)
 
 # ---- tests and benchmarks ------------------------------------------------------------------------
 if(MPSFSI_BUILD_TESTS)

@@ -20,6 +20,7 @@ foreach(dir IN LISTS unit_dirs)
   target_compile_definitions(${target} PRIVATE
     MPSFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPSFSI_BINARY_PATH="$<TARGET_FILE:mpsfsi_app>")
   add_dependencies(${target} mpsfsi_app)
+  mpsfsi_precompile(${target} <gtest/gtest.h>)
   if(area STREQUAL "io")
     # The I/O tests read files back with VTK's own reader.
     target_link_libraries(${target} PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -2,7 +2,10 @@
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`, gcc): builds
 # the library, the binary and the unit-test executables (benchmarks are off in that preset) and
 # runs every test labelled `unit`. Any ASan/UBSan report (UBSan does not recover) or leak fails
-# the test it happens in. Run by .ci/run after tools/test.sh.
+# the test it happens in. Run by .ci/run after tools/test.sh and tools/fuzz.sh.
+# The preset compiles at -O1 -g1 (line tables for the reports) with precompiled Eigen, GoogleTest
+# and standard headers (MPSFSI_PRECOMPILED_HEADERS) to keep a cold build short; ccache does not
+# cache those compilations (they fall back to the compiler).
 # Usage: tools/test-sanitizers.sh [ctest arguments...]
 # Environment: MPSFSI_ASAN_BUILD_DIR (default build/asan, the preset's own directory).
 set -euo pipefail
