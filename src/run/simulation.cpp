@@ -389,6 +389,27 @@ class Simulation {
     }
   }
 
+  /// The solid sub-step against its stability limit: dt_s (c_p + |v|max) / l0 <= health ratio, |v|max
+  /// at the end of the step (a velocity that grew past c_p within the step is caught here too).
+  void check_solid_step(const SolidStepStats& st) const {
+    if (st.substeps == 0) return;
+    const Real l0 = scene_.particle_spacing_m;
+    const Real cp = solid_->max_wave_speed_m_s();
+    const Real ratio = st.substep_dt_s * (cp + st.max_speed_m_s) / l0;
+    const Real limit = scene_.health.max_solid_step_ratio;
+    if (ratio <= limit || !std::isfinite(cp)) return;
+    const Range s = particles_.range(Kind::Solid);
+    const auto v = particles_[particles_.velocity];
+    Index fastest = s.begin;
+    for (Index i = s.begin; i < s.end; ++i)
+      if (!(v[i].norm() <= v[fastest].norm())) fastest = i;
+    std::ostringstream what, lim;
+    what << "solid sub-step above its stability limit: dt_s (c_p + |v|max) / l0 = " << std::setprecision(4) << ratio
+         << " (dt_s = " << st.substep_dt_s << " s, c_p = " << cp << " m/s, |v|max = " << st.max_speed_m_s << " m/s)";
+    lim << "health.max_solid_step_ratio = " << limit;
+    throw NumericalFailure(site_of(fastest), what.str(), lim.str());
+  }
+
   /// Sub-step statistics and the energy budget of the solid after one step.
   void record(const SolidStepStats& st) {
     solid_substeps_ += st.substeps;
@@ -397,6 +418,7 @@ class Simulation {
     stats_.record("solid_max_speed_m_s", st.max_speed_m_s);
     stats_.record("solid_min_jacobian", st.min_jacobian);
     stats_.add_time("solid", st.wall_s);
+    check_solid_step(st);
     if (!(st.min_jacobian > 0)) {
       const FailureSite site = st.min_jacobian_particle >= 0 ? site_of(st.min_jacobian_particle)
                                                              : FailureSite{time_s_, step_, -1, -1, "solid", ""};

@@ -112,6 +112,9 @@ struct HealthSpec {
   /// E(t) / (E(0) + W_in(t)) above which the run has gained energy it cannot have: E mechanical
   /// energy above the lowest point of the domain, W_in the work of prescribed motion and loads.
   Real max_energy_ratio = 10.0;
+  /// dt_s (c_p + |v|max) / l0 above which a solid sub-step exceeds its stability limit (measured
+  /// about 1.15: the wedge map of docs/stability.md blows up at 1.2 and above).
+  Real max_solid_step_ratio = 1.15;
 
   friend bool operator==(const HealthSpec&, const HealthSpec&) = default;
 };

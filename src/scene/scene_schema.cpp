@@ -431,6 +431,9 @@ TableSchema<HealthSpec> health_keys() {
               number<S>("max_energy_ratio", &S::max_energy_ratio, "", bounds::gt(1),
                         "Largest E(t) / (E(0) + W_in(t)): E the mechanical energy of fluid and solid above the lowest "
                         "point of the domain, W_in the work done by prescribed motion and loads since the start."),
+              number<S>("max_solid_step_ratio", &S::max_solid_step_ratio, "", bounds::gt(0),
+                        "Largest dt_s (c_p + |v|max) / l0 of a solid sub-step, with |v|max at the end of the step: "
+                        "the measured stability limit of the solid integrator is about 1.15 (docs/stability.md)."),
           }};
 }
 
