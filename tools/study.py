@@ -221,10 +221,19 @@ def main():
     with open(os.path.join(root, "study.md"), "w") as f:
         f.write(text + "\n")
     print(text)
-    for p in plot(results, root):
+    plots = plot(results, root)
+    for p in plots:
         print("plot:", p)
     if args.update_docs:
-        print("updated:", update_docs(name, text))
+        # the plots beside the tables: copied to docs/img (committed) and linked per case
+        import shutil
+        img = os.path.join(mt.ROOT, "docs", "img")
+        os.makedirs(img, exist_ok=True)
+        links = []
+        for p in plots:
+            shutil.copyfile(p, os.path.join(img, os.path.basename(p)))
+            links.append(f"![{os.path.basename(p)}](img/{os.path.basename(p)})")
+        print("updated:", update_docs(name, text + "\n" + "\n".join(links) + "\n"))
     if failed:
         print(f"FAIL: {failed} run(s) without a result", file=sys.stderr)
         return 1
