@@ -6,8 +6,9 @@ Usage:  /usr/bin/python3 tools/stability.py [--case NAME]... [--quick] [--existi
 
 Cases (docs/stability.md explains each and what counts as a pass):
   wedge_map    30 m/s wedge entry, aluminium / steel / tin: fluid Courant number x solid time-step
-               safety factor swept (full grid at l0 = 20 mm, a cross through the defaults at 10 mm,
-               the defaults at 6.67 mm reused from the validation runs in out/validation/wedge):
+               safety factor swept (full grid at l0 = 20 mm, a cross through the defaults at 10 mm
+               (--quick: the 10 mm defaults of the validation runs instead), the defaults at 6.67 mm
+               reused from the validation runs in out/validation/wedge):
                finished or not, why it stopped, w_B(2.2 ms) against the default factors, worst det F,
                worst n/n0. Writes a map PNG per resolution.
   thin_plate   a dam-break surge on a plate of 2 and of 3 particle layers: crossings, plate energy.
@@ -182,9 +183,11 @@ def case_wedge_map(args):
         rec = run(args.binary, os.path.join(mt.ROOT, "examples", "wedge", f"{m}.toml"), out, sets,
                   existing=args.existing, timeout_s=args.timeout)
         rows.append(wedge_row(rec, m, l0, c, s))
-    # the defaults at 6.67 mm from the validation runs (not re-run here)
-    for m in ([] if args.ctest else MATERIALS):
-        out = os.path.join(mt.ROOT, "out", "validation", "wedge", m, "l0_6.67mm")
+    # the defaults at 6.67 and 5 mm (and at 10 mm when the cross is not run) from the validation runs
+    reused = [("l0_10mm", 0.01)] if args.quick else []
+    reused += [("l0_6.66667mm", 0.04 / 6), ("l0_5mm", 0.005)]
+    for m, (folder, l0) in ((m, r) for m in ([] if args.ctest else MATERIALS) for r in reused):
+        out = os.path.join(mt.ROOT, "out", "validation", "wedge", m, folder)
         if os.path.isfile(os.path.join(out, "summary.json")):
             rec = {"exit": 0, "reason": "", "wall_s": None, "out": out}
             with open(os.path.join(out, "summary.json")) as f:
@@ -192,7 +195,7 @@ def case_wedge_map(args):
             rec["status"] = rec["summary"].get("status")
             rec["steps"] = rec["summary"].get("steps")
             rec["wall_s"] = rec["summary"].get("wall_time_s")
-            rows.append(wedge_row(rec, m, 0.04 / 6, DEFAULT_C, DEFAULT_S))
+            rows.append(wedge_row(rec, m, l0, DEFAULT_C, DEFAULT_S))
     # w_B relative to the default factors at the same l0
     for r in rows:
         ref = [q for q in rows if q["material"] == r["material"] and abs(q["l0"] - r["l0"]) < 1e-9
@@ -580,6 +583,25 @@ Where the method holds and where it breaks, from deliberate hard cases. Everythi
 generated markers is written by `/usr/bin/python3 tools/stability.py --update-docs` (runs under
 out/stability/; `--case NAME` for one case, `--existing` to re-analyse). The coarse subset that CTest
 runs is listed at the end of each section.
+
+## What the suite found (2026-12-12)
+
+- **Defaults are stable on every case.** Every run at the default factors (fluid Courant C = 0.2,
+  solid safety S = 0.2) finished, at every resolution and for all three materials; the automatic
+  time step never picked an unstable value.
+- **The solid sub-step breaks at S ≈ 1.15–1.2.** On the 20 mm wedge map every run at S ≥ 1.2 inverted
+  a solid particle within a few steps (tin at C ≤ 0.2 and S = 1.2 excepted), none at S ≤ 0.8. That
+  measured limit is now a named check (`health.max_solid_step_ratio` = 1.15, docs/reliability.md),
+  so such a run stops at its first step; the map's S ≥ 1.2 rows were run before the check existed
+  and show the blow-ups themselves.
+- **S does not change the answer, C does.** w_B(2.2 ms) is the same to 0.1 % for S = 0.1–0.8, while
+  the fluid Courant number moves it by +3 to +6 % (C = 0.1), −3 to −8 % (0.3), −11 to −13 % (0.5)
+  and −11 to −15 % (1.0, still stable): the fluid step's time error, not a stability limit, bounds C.
+- **Thin plates hold the water.** No fluid particle crossed the 2- or the 3-layer plate; the plate's
+  energy follows the work the water did on it to within 5e-7 J/m.
+- **Long runs stay bounded** (still tank, free elastic body: see §3, §4), **disordered starts
+  converge** (§5), and every deliberately unstable input stops with a diagnosis or finishes with
+  finite values (§6).
 
 ## 1. Wedge entry: the time-step stability map
 
