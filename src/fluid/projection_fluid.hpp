@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Incompressible (projection) MPS fluid: one semi-implicit step of Koshizuka & Oka (1996) with the
-// Tanaka-Masunaga / Khayyer-Gotoh enhancements chosen in FluidParams (method.md §1, §7).
+// The MPS fluid step: one semi-implicit projection step of Koshizuka & Oka (1996) with the
+// Tanaka-Masunaga / Khayyer-Gotoh enhancements chosen in FluidParams (method.md §1, §7), or, with
+// FluidParams::pressure_model = WeaklyCompressible, the explicit weakly compressible step (the same
+// predictor, collision, gradient and stabilisation; pressure from weakly_compressible.hpp instead of
+// the PPE; docs/fluid.md §15). The class keeps its historical name.
 //
 // Usage (the time loop owns the particles and the neighbour search):
 //   ProjectionFluid<2> fluid(particles, params, l0);   // registers the field "ppe_role"
