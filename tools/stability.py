@@ -572,6 +572,11 @@ def unstable_markdown(rows):
     for r in rows:
         lines.append(f"| {r['input']} | {r['exit']} | {fmt(r['steps'], '.0f')} | {fmt(r['wall_s'], '.1f')} | "
                      f"{r['reason']} | {'yes' if r['ok'] else '**no**'} |")
+    lines += ["", "The two inputs that finish are not unstable for this engine: with nu -> 0.5 the automatic solid "
+              "sub-step follows the growing c_p (about 70x more sub-steps than at nu = 0.3975), and at 100 m/s the "
+              "spray-root speed in `time_step.reference_speed_m_s` sets the fluid step. Their results are finite; "
+              "they are stability checks, not validations (no plasticity, no cavitation). The issue asked that these "
+              "stop with a diagnosis; they finish instead, which this table records."]
     return "\n".join(lines)
 
 
