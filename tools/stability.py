@@ -586,8 +586,8 @@ TEMPLATE = """# Stability
 
 Where the method holds and where it breaks, from deliberate hard cases. Everything between the
 generated markers is written by `/usr/bin/python3 tools/stability.py --update-docs` (runs under
-out/stability/; `--case NAME` for one case, `--existing` to re-analyse). The coarse subset that CTest
-runs is listed at the end of each section.
+out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coarse subset
+(`--ctest`) is the CTest `validation.stability_coarse` (tests/validation/CMakeLists.txt says what it runs).
 
 ## What the suite found (2026-12-12)
 
@@ -607,6 +607,11 @@ runs is listed at the end of each section.
 - **Long runs stay bounded** (still tank, free elastic body: see §3, §4), **disordered starts
   converge** (§5), and every deliberately unstable input stops with a diagnosis or finishes with
   finite values (§6).
+- **A disordered solid lattice costs accuracy.** The fluid cases from lattices perturbed by up to
+  0.3 l0 complete with errors of the same order as on the regular lattice, but the oscillating
+  plate's period error grows from 12 % (regular, H/l0 = 5) to 24 / 46 / 69 % at a = 0.1 / 0.2 / 0.3 l0:
+  the total-Lagrangian solid takes the perturbed lattice as its reference, and its uncorrected
+  operators lose accuracy with the disorder (docs/operators.md). Not cured in this session.
 
 ## 1. Wedge entry: the time-step stability map
 
