@@ -392,7 +392,8 @@ class Simulation {
   /// The solid sub-step against its stability limit: dt_s (c_p + |v|max) / l0 <= health ratio, |v|max
   /// at the end of the step (a velocity that grew past c_p within the step is caught here too).
   void check_solid_step(const SolidStepStats& st) const {
-    if (st.substeps == 0) return;
+    // Bodies with prescribed motion only: no elastic sub-step, nothing to limit (stable_dt is inf).
+    if (st.substeps == 0 || !std::isfinite(solid_->stable_dt())) return;
     const Real l0 = scene_.particle_spacing_m;
     const Real cp = solid_->max_wave_speed_m_s();
     const Real ratio = st.substep_dt_s * (cp + st.max_speed_m_s) / l0;
