@@ -152,7 +152,7 @@ FluidStepStats ProjectionFluid<Dim>::step(Real dt, NeighborSearch<Dim>& search) 
   collide(dt, stats);                              // Lee et al. (2011) pairwise collision on u*, r*
   ensure_neighbors_cover_prediction(search, stats);  // rebuild at r* if a particle outran the skin
   if (params_.pressure_model == PressureModel::Projection) {
-    detect_free_surface(stats);                    // n*, N, NPCD at r* -> PPE roles
+    detect_free_surface(stats, ps_[ps_.number_density]);  // n*, N, NPCD at r* -> PPE roles
     assemble_pressure_equation(dt, stats);         // source term and SPD matrix
     solve_pressure_equation(stats);                // PCG, warm start from p^n
     finish_pressure(stats);                        // clamp p < 0, dummy pressure
@@ -274,9 +274,8 @@ void ProjectionFluid<Dim>::ensure_neighbors_cover_prediction(NeighborSearch<Dim>
 }
 
 template <int Dim>
-void ProjectionFluid<Dim>::detect_free_surface(FluidStepStats& stats) {
+void ProjectionFluid<Dim>::detect_free_surface(FluidStepStats& stats, std::span<Real> n) {
   const auto x = ps_[ps_.position];
-  auto n = ps_[ps_.number_density];
   const NeighborhoodStats nb{n, neighbor_count_, centroid_deviation_, fluid_nearby_};
   neighborhood_statistics<Dim>(std::span<const VecD>(x.data(), x.size()), nl_, kernels_.number_density,
                                kernels_.laplacian.re, fluid_, end_non_dummy_, nb);
@@ -379,20 +378,7 @@ void ProjectionFluid<Dim>::weakly_compressible_pressure(Real dt, FluidStepStats&
   const std::span<const VecD> x(xs.data(), xs.size());
   // Roles as the projection model finds them (isolated fluid, interface rows for the coupling's
   // counts, the "ppe_role" output), from the summation density at r* in scratch: n itself is state.
-  const NeighborhoodStats nb{n_sum_, neighbor_count_, centroid_deviation_, fluid_nearby_};
-  neighborhood_statistics<Dim>(x, nl_, kernels_.number_density, kernels_.laplacian.re, fluid_, end_non_dummy_, nb);
-  const SurfaceThresholds t{reference_.number_density.n0,
-                            reference_.number_density.neighbor_count,
-                            params_.surface_number_density_ratio,
-                            params_.surface_confirmation,
-                            params_.surface_neighbor_ratio,
-                            params_.surface_centroid_deviation_l0 * l0_,
-                            params_.isolated_neighbor_count};
-  classify_ppe_roles(fluid_, end_non_dummy_, ps_.size(), nb, t, roles_);
-  stats.surface_count = reduce_sum<Index>(fluid_.begin, fluid_.end, Index{0},
-                                          [&](Index i) { return roles_[i] == PpeRole::Surface ? Index{1} : Index{0}; });
-  stats.isolated_count = reduce_sum<Index>(fluid_.begin, fluid_.end, Index{0},
-                                           [&](Index i) { return roles_[i] == PpeRole::Isolated ? Index{1} : Index{0}; });
+  detect_free_surface(stats, std::span<Real>(n_sum_.data(), n_sum_.size()));
 
   PhaseTimer timer(stats.timings.ppe_assembly_s);  // the profile's "pressure" part for this model
   const auto us = ps_[ps_.velocity];

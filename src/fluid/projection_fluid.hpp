@@ -133,7 +133,7 @@ class ProjectionFluid {
   void predict(Real dt);
   void collide(Real dt, FluidStepStats& stats);
   void ensure_neighbors_cover_prediction(NeighborSearch<Dim>& search, FluidStepStats& stats);
-  void detect_free_surface(FluidStepStats& stats);
+  void detect_free_surface(FluidStepStats& stats, std::span<Real> n_star);  ///< n* written to n_star
   void assemble_pressure_equation(Real dt, FluidStepStats& stats);
   void solve_pressure_equation(FluidStepStats& stats);
   void finish_pressure(FluidStepStats& stats);
