@@ -63,6 +63,25 @@ def interp(x, xs, ys):
     return ys[-1]
 
 
+def slug(text):
+    """A file-name-safe lower-case form of a label ("Dam break, T <= 3" -> "dam_break_t_3")."""
+    import re
+    return re.sub(r"[^A-Za-z0-9.]+", "_", text).strip("_").lower()
+
+
+def replace_marked_block(path, begin, end, text, heading=""):
+    """Replaces what lies between the marker lines `begin` and `end` of the file at `path` (markers
+    kept) by `text`; appends `heading` and the marked block when the markers are not there yet."""
+    content = open(path).read()
+    block = f"{begin}\n{text}\n{end}"
+    if begin in content and end in content:
+        content = content[:content.index(begin)] + block + content[content.index(end) + len(end):]
+    else:
+        content = content.rstrip("\n") + f"\n\n{heading}{block}\n"
+    with open(path, "w") as f:
+        f.write(content)
+
+
 def fail(msg):
     print("error: " + msg, file=sys.stderr)
     sys.exit(1)

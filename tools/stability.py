@@ -107,14 +107,6 @@ def all_finite(cols):
     return all(math.isfinite(v) for vs in cols.values() for v in vs)
 
 
-def interp(ts, vs, t):
-    for k in range(1, len(ts)):
-        if ts[k] >= t:
-            a = (t - ts[k - 1]) / (ts[k] - ts[k - 1]) if ts[k] > ts[k - 1] else 0
-            return vs[k - 1] + a * (vs[k] - vs[k - 1])
-    return float("nan")
-
-
 def stat(summary, key, which):
     try:
         return summary["solver"][key][which]
@@ -209,7 +201,8 @@ def wedge_row(rec, m, l0, c, s):
     cols = probes(rec["out"])
     s_ = rec["summary"]
     finished = rec["exit"] == 0 and rec["status"] == "completed"
-    wb = interp(cols["time_s"], cols["w_B"], 2.2e-3) * 1e3 if finished and "w_B" in cols else float("nan")
+    wb = mt.interp(2.2e-3, cols["time_s"], cols["w_B"]) if finished and "w_B" in cols else None
+    wb = wb * 1e3 if wb is not None else float("nan")
     return {"material": m, "l0": l0, "courant": c, "solid": s, "finished": finished,
             "finite": bool(cols) and all_finite(cols), "exit": rec["exit"], "reason": short_reason(rec),
             "diagnosed": finished or diagnosis_ok(rec), "steps": rec["steps"], "wall_s": rec["wall_s"],
@@ -311,7 +304,6 @@ def count_crossings(out, l0):
 
 
 def case_thin_plate(args):
-    import re
     rows = []
     scene = os.path.join(mt.ROOT, "tests", "stability", "thin_plate.toml")
     l0 = 0.004
@@ -368,7 +360,7 @@ def case_hydrostatic_long(args):
         # acoustic step 0.2 l0 / c0 = 1.29e-4 s.
         step_s = dt if dt else 0.2 * 0.02 / 31
         t_end = steps * step_s
-        out = os.path.join(OUT, "hydrostatic_long", mt_slug(name))
+        out = os.path.join(OUT, "hydrostatic_long", mt.slug(name))
         cmd = [sys.executable, os.path.join(mt.ROOT, "tools", "validate_hydrostatic.py"), "--out", out,
                "--binary", args.binary, "--no-plot", "--threads", "1", "--set", f"simulation.end_time_s={t_end:g}",
                "--set", f"output.checkpoint_interval_s={t_end / 10:g}", "--set", f"output.interval_s={t_end:g}",
@@ -391,14 +383,10 @@ def case_hydrostatic_long(args):
             with open(os.path.join(out, "summary.json")) as f:
                 summ = json.load(f)
         rows.append({**vals, "model": name, "steps": summ.get("steps") if summ else None,
-                     "t_end": t_end, "status": summ.get("status") if summ else "no summary",
+                     "t_end": summ.get("physical_time_s", t_end) if summ else t_end,  # what ran (--existing)
+                     "status": summ.get("status") if summ else "no summary",
                      "wall_s": summ.get("wall_time_s") if summ else None})
     return rows
-
-
-def mt_slug(text):
-    import re
-    return re.sub(r"[^A-Za-z0-9.]+", "_", text).strip("_").lower()
 
 
 def hydrostatic_markdown(rows):
@@ -495,7 +483,7 @@ def case_perturbed(args):
     rows = []
     for name, tool, body, extra, m1, m2 in (cases[:1] if args.ctest else cases):
         for a in ([0.3] if args.ctest else PERTURBATIONS):
-            out = os.path.join(OUT, "perturbed", mt_slug(name), f"a{a:g}")
+            out = os.path.join(OUT, "perturbed", mt.slug(name), f"a{a:g}")
             print(f"perturbed: {name}, a = {a:g} l0", flush=True)
             row, code, last = tool_row(tool, out, extra + ["--set", f"body.{body}.perturbation_l0={a:g}",
                                                            "--set", "output.checkpoint_interval_s=0.5"], args.existing)
@@ -644,15 +632,7 @@ def update_doc(name, text):
         blocks = {k: BEGIN.format(name=k) + "\n(not run yet)\n" + END.format(name=k) for k in CASES}
         with open(DOC, "w") as f:
             f.write(TEMPLATE.format(**blocks))
-    content = open(DOC).read()
-    begin, end = BEGIN.format(name=name), END.format(name=name)
-    block = f"{begin}\n{text}\n{end}"
-    if begin in content and end in content:
-        content = content[:content.index(begin)] + block + content[content.index(end) + len(end):]
-    else:
-        content = content.rstrip("\n") + f"\n\n{block}\n"
-    with open(DOC, "w") as f:
-        f.write(content)
+    mt.replace_marked_block(DOC, BEGIN.format(name=name), END.format(name=name), text)
 
 
 CASES = {
