@@ -8,6 +8,7 @@
 #include "core/particles.hpp"
 #include "core/types.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,21 @@ void build_tank_scene(ParticleSystem<Dim>& ps, const Vec<Dim>& fluid_min, const 
   ps.add_particles(Kind::Wall, layers.wall, 1);
   ps.add_particles(Kind::Dummy, layers.dummy, 1);
   ps.sort_by_kind();
+}
+
+/// Mean pressure of the floor wall row (y = -l0/2) of a build_tank_scene tank of width W, away from
+/// the side walls (2 l0 < x < W - 2 l0): the still tank's wall pressure at depth H.
+inline Real floor_wall_pressure(const ParticleSystem<2>& ps, Real l0, Real W) {
+  const auto x = ps[ps.position];
+  const auto p = ps[ps.pressure];
+  Real sum = 0;
+  int count = 0;
+  for (Index i = ps.range(Kind::Wall).begin; i < ps.range(Kind::Wall).end; ++i)
+    if (std::abs(x[i][1] + l0 / 2) < 1e-9 && x[i][0] > 2 * l0 && x[i][0] < W - 2 * l0) {
+      sum += p[i];
+      ++count;
+    }
+  return count > 0 ? sum / count : 0;
 }
 
 /// Fluid block only (no walls), kinds sorted.

@@ -36,13 +36,6 @@ std::pair<Real, Real> pressure_measures(const ParticleSystem<2>& ps, const Proje
   const auto x = ps[ps.position];
   const auto p = ps[ps.pressure];
   const auto role = ps[fluid.ppe_role_field()];
-  Real sum = 0;
-  int cnt = 0;
-  for (Index i = ps.range(Kind::Wall).begin; i < ps.range(Kind::Wall).end; ++i)
-    if (std::abs(x[i][1] + l0 / 2) < 1e-9 && x[i][0] > 2 * l0 && x[i][0] < W - 2 * l0) {
-      sum += p[i];
-      ++cnt;
-    }
   // Least-squares line p = a + b y over inner fluid, columns away from the side walls.
   Real sy = 0, sp = 0, syy = 0, syp = 0;
   int m = 0;
@@ -55,7 +48,7 @@ std::pair<Real, Real> pressure_measures(const ParticleSystem<2>& ps, const Proje
     ++m;
   }
   const Real b = (m * syp - sy * sp) / (m * syy - sy * sy);
-  return {sum / cnt / (rho * g * H), -b / (rho * g)};
+  return {test::floor_wall_pressure(ps, l0, W) / (rho * g * H), -b / (rho * g)};
 }
 
 HydrostaticResult run_tank(const FluidParams& params, Real t_end, Real dt) {

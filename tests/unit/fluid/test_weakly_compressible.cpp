@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 namespace mpsfsi {
@@ -142,14 +143,7 @@ TEST(WeaklyCompressible, StillTankCarriesTheHydrostaticPressure) {
     if (t < 0.5) continue;
     const auto x = ps[ps.position];
     const auto p = ps[ps.pressure];
-    Real sum = 0;
-    int cnt = 0;
-    for (Index i = ps.range(Kind::Wall).begin; i < ps.range(Kind::Wall).end; ++i)
-      if (std::abs(x[i][1] + l0 / 2) < 1e-9 && x[i][0] > 2 * l0 && x[i][0] < W - 2 * l0) {
-        sum += p[i];
-        ++cnt;
-      }
-    floor_sum += sum / cnt / (rho * g * H);
+    floor_sum += test::floor_wall_pressure(ps, l0, W) / (rho * g * H);
     Real sy = 0, sp = 0, syy = 0, syp = 0;
     int m = 0;
     for (Index i = ps.range(Kind::Fluid).begin; i < ps.range(Kind::Fluid).end; ++i) {
@@ -177,6 +171,45 @@ TEST(WeaklyCompressible, StillTankCarriesTheHydrostaticPressure) {
   EXPECT_NEAR(slope, 1.0, 0.05);
   EXPECT_EQ(escaped, 0);
   EXPECT_LT(rms, 0.05 * std::sqrt(g * H));
+}
+
+}  // namespace
+}  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// The Verlet list (projection_fluid.cpp search_neighbors): a list kept over steps, built with a
+// skin of 0.3 l0, must give the same step bit for bit as one rebuilt every step (skin minimum 0),
+// and it must really be kept (built in fewer than a third of the steps at the explicit model's dt).
+TEST(NeighborList, ReusedListGivesTheSameStepsBitForBit) {
+  const test::ScopedThreadCount one_thread(1);
+  const Real l0 = 0.02;
+  auto run = [&](Real skin_min_l0, int& builds) {
+    ParticleSystem<2> ps;
+    test::build_tank_scene<2>(ps, Vec<2>(0, 0), Vec<2>(0.2, 0.3), Vec<2>(0, 0), Vec<2>(0.4, 0.5), l0);  // a collapsing column
+    FluidParams params = weakly_compressible(20);
+    params.neighbor_skin_min_l0 = skin_min_l0;
+    ProjectionFluid<2> fluid(ps, params, l0);
+    CellListSearch<2> search;
+    fluid.initialize(search, true);
+    FluidTimeStepLimits lim;
+    builds = 0;
+    for (int s = 0; s < 300; ++s) builds += fluid.step(fluid.stable_dt(lim), search).neighbor_list_built ? 1 : 0;
+    const auto x = ps[ps.position];
+    const auto p = ps[ps.pressure];
+    return std::make_pair(std::vector<Vec<2>>(x.begin(), x.end()), std::vector<Real>(p.begin(), p.end()));
+  };
+  int kept = 0, fresh = 0;
+  const auto a = run(0.3, kept);
+  const auto b = run(0.0, fresh);
+  EXPECT_EQ(fresh, 300);
+  EXPECT_LT(kept, 100);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  for (std::size_t i = 0; i < a.first.size(); ++i) {
+    EXPECT_EQ(a.first[i], b.first[i]) << i;
+    EXPECT_EQ(a.second[i], b.second[i]) << i;
+  }
 }
 
 }  // namespace
