@@ -351,11 +351,10 @@ def thin_plate_markdown(rows):
 
 def case_hydrostatic_long(args):
     rows = []
-    steps = args.steps
-    models = [("projection (default)", [], 1e-3),
+    models = [("projection (default)", [], 1e-3, args.steps),
               ("weakly compressible, c0 = 31 m/s", ["fluid.pressure_model=weakly_compressible",
-                                                    "fluid.sound_speed_m_s=31"], None)]
-    for name, sets, dt in (models[:1] if args.ctest else models):
+                                                    "fluid.sound_speed_m_s=31"], None, args.wc_steps or args.steps)]
+    for name, sets, dt, steps in (models[:1] if args.ctest else models):
         # projection: max_dt 1e-3 s (the step the tank takes at rest); weakly compressible: its
         # acoustic step 0.2 l0 / c0 = 1.29e-4 s.
         step_s = dt if dt else 0.2 * 0.02 / 31
@@ -517,28 +516,34 @@ def perturbed_markdown(rows):
 # ---- case 6: deliberately unstable inputs -----------------------------------------------------------
 
 def unstable_inputs():
+    """(name, scene, overrides, slow): the deliberately unstable inputs. The adaptive step follows nu -> 0.5
+    (c_p) and 100 m/s (the spray-root speed), so those two run twice: adaptive, and with the step of the
+    nominal input pinned, as a user who sets the step by hand would run them."""
     ex = lambda *p: os.path.join(mt.ROOT, "examples", *p)  # noqa: E731
     wedge100 = ["simulation.particle_spacing_m=0.01", "simulation.end_time_s=0.00075", "body.2.velocity_m_s=[0,-100]",
-                "time_step.reference_speed_m_s=891", "output.vtk=false"]
-    wedge100 += [f"constraint.{k}.velocity_m_s=[0,-100]" for k in range(3)]
+                "output.vtk=false"] + [f"constraint.{k}.velocity_m_s=[0,-100]" for k in range(3)]
+    plate_nu = ["material.gray_plate.poisson_ratio=0.4999", "simulation.end_time_s=0.25", "output.vtk=false"]
     return [
         ("fluid step 5x the default Courant limit (C = 1.0, acceleration factor 1.0)", ex("dam_break", "scene.toml"),
          ["time_step.courant_number=1.0", "time_step.acceleration_factor=1.0", "time_step.max_dt_s=0.01",
           "simulation.particle_spacing_m=0.008", "simulation.end_time_s=0.6", "output.vtk=false",
-          "domain.min_m=[-0.03,-0.03]", "domain.max_m=[0.62,1.5]"]),
+          "domain.min_m=[-0.03,-0.03]", "domain.max_m=[0.62,1.5]"], False),
         ("solid step 5x its measured limit (S = 5.75 against 1.15)", ex("oscillating_plate", "scene.toml"),
-         ["solid.time_step_safety=5.75", "output.vtk=false"]),
-        ("nu -> 0.5 (poisson_ratio = 0.4999)", ex("oscillating_plate", "scene.toml"),
-         ["material.gray_plate.poisson_ratio=0.4999", "simulation.end_time_s=0.25", "output.vtk=false"]),
-        ("wedge impact at 100 m/s (aluminium, l0 = 10 mm, to the depth reached at 2.25 ms at 30 m/s)",
-         ex("wedge", "aluminium.toml"), wedge100),
+         ["solid.time_step_safety=5.75", "output.vtk=false"], False),
+        ("nu -> 0.5 (poisson_ratio = 0.4999), sub-step of nu = 0.3975 pinned (solid.fixed_substep_dt_s = 6.1e-6 s)",
+         ex("oscillating_plate", "scene.toml"), plate_nu + ["solid.fixed_substep_dt_s=6.1e-6"], False),
+        ("wedge impact at 100 m/s, step pinned at C l0 / V of the 30 m/s wedge (time_step.fixed_dt_s = 6.67e-5 s)",
+         ex("wedge", "aluminium.toml"), wedge100 + ["time_step.fixed_dt_s=6.67e-5"], False),
+        ("nu -> 0.5 (poisson_ratio = 0.4999), adaptive sub-step", ex("oscillating_plate", "scene.toml"), plate_nu, True),
+        ("wedge impact at 100 m/s (aluminium, l0 = 10 mm, to the depth reached at 2.25 ms at 30 m/s), adaptive step",
+         ex("wedge", "aluminium.toml"), wedge100 + ["time_step.reference_speed_m_s=891"], True),
     ]
 
 
 def case_unstable(args):
     rows = []
-    for k, (name, scene, sets) in enumerate(unstable_inputs()):
-        if args.ctest and k >= 2:  # the nu -> 0.5 and 100 m/s runs take minutes
+    for k, (name, scene, sets, slow) in enumerate(unstable_inputs()):
+        if args.ctest and slow:  # the adaptive nu -> 0.5 and 100 m/s runs take minutes
             continue
         out = os.path.join(OUT, "unstable", f"case{k}")
         print("unstable:", name, flush=True)
@@ -560,11 +565,16 @@ def unstable_markdown(rows):
     for r in rows:
         lines.append(f"| {r['input']} | {r['exit']} | {fmt(r['steps'], '.0f')} | {fmt(r['wall_s'], '.1f')} | "
                      f"{r['reason']} | {'yes' if r['ok'] else '**no**'} |")
-    lines += ["", "The two inputs that finish are not unstable for this engine: with nu -> 0.5 the automatic solid "
-              "sub-step follows the growing c_p (about 70x more sub-steps than at nu = 0.3975), and at 100 m/s the "
-              "spray-root speed in `time_step.reference_speed_m_s` sets the fluid step. Their results are finite; "
-              "they are stability checks, not validations (no plasticity, no cavitation). The issue asked that these "
-              "stop with a diagnosis; they finish instead, which this table records."]
+    lines += ["", "Every input whose step is over its limit stops with exit code 3 within a few steps, the state "
+              "before the failing step in failure_last_good.h5. nu -> 0.5 and 100 m/s are over the limit only "
+              "when the step is held at the value of the nominal input (`solid.fixed_substep_dt_s`, "
+              "`time_step.fixed_dt_s`): then the sub-step check stops the plate before its first step (c_p is 28x "
+              "larger) and the Courant check stops the wedge at step 2 (a fluid particle at 6.7 km/s). With the "
+              "adaptive step they are not unstable for this engine: the solid sub-step follows c_p (28x more "
+              "sub-steps, energy kept to 1e-9 of E) and the fluid step follows the spray-root speed in "
+              "`time_step.reference_speed_m_s`. Those runs finish with finite values; they are stability "
+              "checks, not validations (no plasticity, no cavitation, a near-incompressible solid in a "
+              "displacement formulation)."]
     return "\n".join(lines)
 
 
@@ -592,9 +602,16 @@ out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coa
   and −11 to −15 % (1.0, still stable): the fluid step's time error, not a stability limit, bounds C.
 - **Thin plates hold the water.** No fluid particle crossed the 2- or the 3-layer plate; the plate's
   energy follows the work the water did on it to within 5e-7 J/m.
-- **Long runs stay bounded** (still tank, free elastic body: see §3, §4), **disordered starts
-  converge** (§5), and every deliberately unstable input stops with a diagnosis or finishes with
-  finite values (§6).
+- **Long runs stay bounded** (still tank, free elastic body: see §3, §4) and **disordered starts
+  converge** (§5).
+- **A step over its limit stops the run** (§6). Every input whose fluid or solid step is beyond
+  its limit stops with exit code 3 within a few steps and names the particle and the limit: C = 1
+  (step 4), S = 5.75 (before step 1), ν → 0.5 and 100 m/s with the step of the nominal input held
+  fixed (before step 1, step 2). Two checks were added for this (`health.max_courant_number`,
+  the solid sub-step checked before the step as well as after it) with the keys that hold a step
+  fixed (`time_step.fixed_dt_s`, `solid.fixed_substep_dt_s`). With the adaptive step, ν → 0.5 and
+  100 m/s are not unstable: the step follows c_p and the spray-root speed, and the runs finish with
+  finite values inside every health limit (§6 says why they are not validations).
 - **A disordered solid lattice costs accuracy.** The fluid cases from lattices perturbed by up to
   0.3 l0 complete with errors of the same order as on the regular lattice, but the oscillating
   plate's period error grows from 12 % (regular, H/l0 = 5) to 24 / 46 / 69 % at a = 0.1 / 0.2 / 0.3 l0:
@@ -628,11 +645,21 @@ out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coa
 
 
 def update_doc(name, text):
-    if not os.path.isfile(DOC):
-        blocks = {k: BEGIN.format(name=k) + "\n(not run yet)\n" + END.format(name=k) for k in CASES}
-        with open(DOC, "w") as f:
-            f.write(TEMPLATE.format(**blocks))
-    mt.replace_marked_block(DOC, BEGIN.format(name=name), END.format(name=name), text)
+    """Writes docs/stability.md whole from TEMPLATE: the block of `name` is `text`, the other cases'
+    blocks are kept from the current file (or "not run yet"), so nothing in the file is hand-edited."""
+    old = open(DOC).read() if os.path.isfile(DOC) else ""
+    blocks = {}
+    for k in CASES:
+        begin, end = BEGIN.format(name=k), END.format(name=k)
+        if k == name:
+            body = text
+        elif begin in old and end in old:
+            body = old[old.index(begin) + len(begin):old.index(end)].strip("\n")
+        else:
+            body = "(not run yet)"
+        blocks[k] = f"{begin}\n{body}\n{end}"
+    with open(DOC, "w") as f:
+        f.write(TEMPLATE.format(**blocks))
 
 
 CASES = {
@@ -650,6 +677,8 @@ def main():
     ap.add_argument("--case", action="append", choices=list(CASES), help="run only these (default: all)")
     ap.add_argument("--quick", action="store_true", help="wedge map at 20 mm only")
     ap.add_argument("--steps", type=int, default=200000, help="hydrostatic_long: steps of each model")
+    ap.add_argument("--wc-steps", type=int, default=0,
+                    help="hydrostatic_long: steps of the weakly compressible model (default: --steps)")
     ap.add_argument("--plate-time", type=float, default=0.5, help="thin_plate: simulated time [s]")
     ap.add_argument("--periods", type=int, default=10000, help="free_body: oscillation periods")
     ap.add_argument("--existing", action="store_true", help="re-analyse runs already in out/stability")

@@ -114,8 +114,9 @@ class Simulation {
         const Real dt = choose_dt();
         keep_last_good_state();
         failing_step_end_s_ = time_s_ + dt;
+        check_planned_solid_step(dt);
         advance(dt);
-        check_health();
+        check_health(dt);
         last_dt_ = dt;
         if (probe_schedule_.due(time_s_)) sample_probes();
         if (schedule_.due(time_s_)) write_output();
@@ -146,6 +147,7 @@ class Simulation {
   /// Largest stable step of the models the scene uses, capped by the user maximum and clipped so
   /// that output times are hit exactly.
   Real choose_dt() const {
+    if (scene_.time_step.fixed_dt_s > 0) return schedule_.clip(time_s_, scene_.time_step.fixed_dt_s);
     Real dt = scene_.time_step.max_dt_s;
     if (fluid_) {
       FluidTimeStepLimits limits;
@@ -183,10 +185,32 @@ class Simulation {
   }
 
   /// The health checks after every step (docs/reliability.md): each throws NumericalFailure.
-  void check_health() {
+  void check_health(Real dt) {
     check_finite_and_inside();
     check_number_density();
+    check_courant(dt);
     check_energy();
+  }
+
+  /// Every step with a fluid: no fluid particle moved more than health.max_courant_number l0 in the
+  /// step, dt |u| / l0 with u at the end of the step (a fixed or user-capped step that the flow
+  /// outgrew; the adaptive step keeps it near time_step.courant_number).
+  void check_courant(Real dt) {
+    if (!fluid_) return;
+    const Range fl = particles_.range(Kind::Fluid);
+    const auto u = particles_[particles_.velocity];
+    const Real umax = reduce_max(fl.begin, fl.end, [&](Index i) { return u[i].norm(); }, 0.0);
+    const Real l0 = scene_.particle_spacing_m;
+    const Real limit = scene_.health.max_courant_number;
+    stats_.record("courant_number", dt * umax / l0);  // summary.json solver.courant_number: the margin
+    if (!(dt * umax / l0 > limit)) return;
+    Index i = fl.begin;  // the smallest index of the fastest particle (a serial scan, only on failure)
+    while (i < fl.end && u[i].norm() < umax) ++i;
+    std::ostringstream what, lim;
+    what << "fluid particle faster than the time step allows: dt |u| / l0 = " << std::setprecision(4) << dt * umax / l0
+         << " (dt = " << dt << " s, |u| = " << umax << " m/s, l0 = " << l0 << " m)";
+    lim << "dt |u| / l0 <= " << limit << " (health.max_courant_number)";
+    throw NumericalFailure(site_of(i), what.str(), lim.str());
   }
 
   /// Every step: positions, velocities and pressures finite; no particle leaves the domain.
@@ -389,14 +413,14 @@ class Simulation {
     }
   }
 
-  /// The solid sub-step against its stability limit: dt_s (c_p + |v|max) / l0 <= health ratio, |v|max
-  /// at the end of the step (a velocity that grew past c_p within the step is caught here too).
-  void check_solid_step(const SolidStepStats& st) const {
-    // Bodies with prescribed motion only: no elastic sub-step, nothing to limit (stable_dt is inf).
-    if (st.substeps == 0 || !std::isfinite(solid_->stable_dt())) return;
+  /// The solid sub-step against its stability limit: dt_s (c_p + |v|max) / l0 <= health ratio.
+  /// Checked twice: before the step with the planned sub-step and the current |v|max (a fixed or
+  /// too large sub-step stops the run before it blows up, the state still finite), and after it
+  /// with |v|max at the end of the step (a velocity that grew past c_p within the step).
+  void check_solid_step(Real substep_dt_s, Real max_speed_m_s, bool planned) const {
     const Real l0 = scene_.particle_spacing_m;
     const Real cp = solid_->max_wave_speed_m_s();
-    const Real ratio = st.substep_dt_s * (cp + st.max_speed_m_s) / l0;
+    const Real ratio = substep_dt_s * (cp + max_speed_m_s) / l0;
     const Real limit = scene_.health.max_solid_step_ratio;
     if (ratio <= limit || !std::isfinite(cp)) return;
     const Range s = particles_.range(Kind::Solid);
@@ -405,10 +429,26 @@ class Simulation {
     for (Index i = s.begin; i < s.end; ++i)
       if (!(v[i].norm() <= v[fastest].norm())) fastest = i;
     std::ostringstream what, lim;
-    what << "solid sub-step above its stability limit: dt_s (c_p + |v|max) / l0 = " << std::setprecision(4) << ratio
-         << " (dt_s = " << st.substep_dt_s << " s, c_p = " << cp << " m/s, |v|max = " << st.max_speed_m_s << " m/s)";
+    what << "solid sub-step above its stability limit " << (planned ? "(planned)" : "(in the step)") << ": dt_s (c_p + |v|max) / l0 = "
+         << std::setprecision(4) << ratio << " (dt_s = " << substep_dt_s << " s, c_p = " << cp
+         << " m/s, |v|max = " << max_speed_m_s << " m/s)";
     lim << "health.max_solid_step_ratio = " << limit;
-    throw NumericalFailure(site_of(fastest), what.str(), lim.str());
+    FailureSite site = site_of(fastest);
+    if (planned) ++site.step;  // the step about to be taken, from the state at its start
+    throw NumericalFailure(site, what.str(), lim.str());
+  }
+
+  /// Before a step of dt: the sub-step the solid will take (as ElasticSolid::advance and the
+  /// coupled sub-cycling choose it) against the limit.
+  void check_planned_solid_step(Real dt) const {
+    if (!solid_) return;
+    const Real stable = solid_->stable_dt();
+    if (!std::isfinite(stable)) return;  // bodies with prescribed motion only: no elastic sub-step
+    const int n = std::max(1, static_cast<int>(std::ceil(dt / stable * (1 - 1e-12))));
+    const Range s = particles_.range(Kind::Solid);
+    const auto v = particles_[particles_.velocity];
+    const Real vmax = reduce_max(s.begin, s.end, [&](Index i) { return v[i].norm(); }, 0.0);
+    check_solid_step(dt / n, vmax, true);
   }
 
   /// Sub-step statistics and the energy budget of the solid after one step.
@@ -419,7 +459,8 @@ class Simulation {
     stats_.record("solid_max_speed_m_s", st.max_speed_m_s);
     stats_.record("solid_min_jacobian", st.min_jacobian);
     stats_.add_time("solid", st.wall_s);
-    check_solid_step(st);
+    // Bodies with prescribed motion only: no elastic sub-step, nothing to limit (stable_dt is inf).
+    if (st.substeps > 0 && std::isfinite(solid_->stable_dt())) check_solid_step(st.substep_dt_s, st.max_speed_m_s, false);
     if (!(st.min_jacobian > 0)) {
       const FailureSite site = st.min_jacobian_particle >= 0 ? site_of(st.min_jacobian_particle)
                                                              : FailureSite{time_s_, step_, -1, -1, "solid", ""};
@@ -433,7 +474,8 @@ class Simulation {
     const Real e = t.mechanical_energy_j();
     solid_energy_.add(e);
     solid_balance_error_ = std::max(solid_balance_error_,
-                                    std::abs(e - solid_initial_.mechanical_energy_j() - t.external_work_j));
+                                    std::abs(e - solid_initial_.mechanical_energy_j() - t.external_work_j -
+                                             t.constraint_work_j));
     if (!fluid_) {
       char line[160];
       std::snprintf(line, sizeof line, "solid %d x %.2e s  |v|max %.3g m/s  E %.4g J", st.substeps, st.substep_dt_s,
@@ -503,8 +545,10 @@ class Simulation {
     s.set("energy_initial_J", energy(solid_initial_));
     s.set("energy_final_J", energy(t));
     s.set("external_work_J", t.external_work_j);
+    s.set("constraint_work_J", t.constraint_work_j);
     s.set("mechanical_energy_J", solid_energy_.json());
-    // max over steps of |E(t) - E(0) - W_ext(t)|: integrator error (+ damping losses when damped)
+    // max over steps of |E(t) - E(0) - W_ext(t) - W_c(t)|, W_c the work of the prescribed-velocity
+    // constraints: integrator error (+ damping losses when damped)
     s.set("energy_balance_error_max_J", solid_balance_error_);
     return s;
   }

@@ -115,6 +115,10 @@ struct HealthSpec {
   /// dt_s (c_p + |v|max) / l0 above which a solid sub-step exceeds its stability limit (measured
   /// about 1.15: the wedge map of docs/stability.md blows up at 1.2 and above).
   Real max_solid_step_ratio = 1.15;
+  /// dt |u|max / l0 above which a fluid particle has moved more than the limit (in l0) within one
+  /// step, |u|max at the end of the step: the pair terms and the collision model assume neighbours
+  /// move less than l0 per step. The adaptive step keeps this at C = 0.2 (docs/stability.md).
+  Real max_courant_number = 1.0;
 
   friend bool operator==(const HealthSpec&, const HealthSpec&) = default;
 };
@@ -128,6 +132,9 @@ struct TimeStepSpec {
   /// U in dt <= C l0 / max(|u|max, U): a speed the flow reaches but the start does not show (0: none).
   /// Slamming: the spray-root speed c' = pi V / (2 tan beta), so that the root moves < C l0 per step.
   Real reference_speed_m_s = 0;
+  /// Fixed step [s]; 0: adaptive. When set, the limits above are not applied; the [health] checks
+  /// (max_courant_number, max_solid_step_ratio, ...) still stop a run whose step is unstable.
+  Real fixed_dt_s = 0;
 
   friend bool operator==(const TimeStepSpec&, const TimeStepSpec&) = default;
 };

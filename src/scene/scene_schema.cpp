@@ -61,6 +61,9 @@ TableSchema<TimeStepSpec> time_step_keys() {
               number<S>("reference_speed_m_s", &S::reference_speed_m_s, "m/s", bounds::ge(0),
                         "Speed U in dt <= C l0 / max(|u|max, U), for a fast feature the particle speeds do not "
                         "show (slamming: the spray-root speed pi V / (2 tan beta)); 0: none."),
+              number<S>("fixed_dt_s", &S::fixed_dt_s, "s", bounds::ge(0),
+                        "Fixed time step instead of the adaptive one; 0: adaptive. The limits above are then not "
+                        "applied; a step that breaks health.max_courant_number stops the run with exit code 3."),
           }};
 }
 
@@ -184,6 +187,9 @@ TableSchema<SolidSpec> solid_keys() {
               number<S>("time_step_safety", &S::time_step_safety, "", bounds::gt_le(0, 10),
                         "C_s in dt_s = C_s l0 / (c_p + |v|max); measured stability limit about 1.15 (above it the "
                         "run stops with exit code 3; values up to 10 are accepted for stability studies)."),
+              number<S>("fixed_substep_dt_s", &S::fixed_substep_dt_s, "s", bounds::ge(0),
+                        "Fixed solid sub-step dt_s instead of the automatic one; 0: automatic. A sub-step that breaks "
+                        "health.max_solid_step_ratio stops the run with exit code 3."),
               number<S>("influence_radius_l0", &S::influence_radius_l0, "l0", bounds::gt_le(1.5, 8),
                         "Radius of the reference neighbourhood of a solid particle, in units of l0."),
               number<S>("damping_1_s", &S::damping_1_s, "1/s", bounds::ge(0),
@@ -434,6 +440,10 @@ TableSchema<HealthSpec> health_keys() {
               number<S>("max_solid_step_ratio", &S::max_solid_step_ratio, "", bounds::gt(0),
                         "Largest dt_s (c_p + |v|max) / l0 of a solid sub-step, with |v|max at the end of the step: "
                         "the measured stability limit of the solid integrator is about 1.15 (docs/stability.md)."),
+              number<S>("max_courant_number", &S::max_courant_number, "", bounds::gt(0),
+                        "Largest dt |u|max / l0 of a fluid particle, with |u|max at the end of the step: a particle "
+                        "that moves more than this many l0 in one step outruns the pair terms (the adaptive step "
+                        "keeps it near time_step.courant_number)."),
           }};
 }
 

@@ -45,6 +45,9 @@ struct SolidParams {
   Real hourglass_coefficient = 0.1;
   /// C_s in dt_s = C_s l0 / (c_p + |v|max) (stable_time_step.hpp).
   Real time_step_safety = 0.2;
+  /// Fixed sub-step dt_s [s] instead of the automatic one (0: automatic). Not limited: the health
+  /// check on dt_s (c_p + |v|max) / l0 stops a run whose fixed sub-step is unstable.
+  Real fixed_substep_dt_s = 0;
   /// Radius of the reference neighbourhood, in l0 (the weight function's re).
   Real influence_radius_l0 = 2.1;
   WeightFunction weight = WeightFunction::KoshizukaOka;
@@ -58,6 +61,7 @@ struct SolidParams {
     auto bad = [](const std::string& what) { throw std::invalid_argument("solid parameter " + what); };
     if (!(hourglass_coefficient >= 0)) bad("hourglass_coefficient must be >= 0");
     if (!(time_step_safety > 0)) bad("time_step_safety must be > 0");
+    if (!(fixed_substep_dt_s >= 0)) bad("fixed_substep_dt_s must be >= 0");
     if (!(influence_radius_l0 > 1)) bad("influence_radius_l0 must be > 1");
     if (!(damping_1_s >= 0)) bad("damping_1_s must be >= 0");
   }

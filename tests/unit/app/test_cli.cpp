@@ -225,7 +225,9 @@ static void expect_blow_up_diagnosis(const std::string& name, const std::string&
   ASSERT_TRUE(fs::exists(good));
   const mpsfsi::CheckpointInfo info = mpsfsi::inspect_checkpoint(good);
   EXPECT_EQ(info.state.step, failed_step - 1) << "the last good state is one step before the failure";
-  EXPECT_GT(info.state.dt_s, 0);
+  if (failed_step > 1) {  // at step 1 the last good state is the start (no step taken yet)
+    EXPECT_GT(info.state.dt_s, 0);
+  }
   mpsfsi::ParticleSystem<2> ps;
   (void)mpsfsi::read_checkpoint<2>(good, ps);
   ASSERT_GT(ps.size(), 0);
@@ -259,6 +261,37 @@ TEST(Cli, NumericalFailureExitsThreeWithADiagnosis) {
                            "--set solid.hourglass_coefficient=5 --set solid.time_step_safety=1.0 "
                            "--set time_step.max_dt_s=1e-4 --set output.vtk=false",
                            "energy growth", "health.max_energy_ratio", false);
+}
+
+// A step set by hand that is too long for the flow or the material stops the run with exit code 3
+// and the same diagnosis files: the fluid Courant check (dam break at a fixed 5 ms, 25x its adaptive
+// step at rest: the falling column soon moves more than l0 per step) and the solid sub-step check
+// before the step (nu = 0.4999 with the sub-step of nu = 0.3975 pinned: c_p 28x larger, ratio 5.6).
+TEST(Cli, TimeStepChecksStopAFixedStepThatIsTooLong) {
+  const std::string dam_break = std::string(MPSFSI_SOURCE_DIR) + "/examples/dam_break/scene.toml";
+  expect_blow_up_diagnosis("courant", dam_break + " --set time_step.fixed_dt_s=5e-3 --set simulation.end_time_s=0.5",
+                           "faster than the time step allows", "health.max_courant_number", true);
+  expect_blow_up_diagnosis("solid_planned", std::string(MPSFSI_SOURCE_DIR) + "/examples/oscillating_plate/scene.toml "
+                           "--set material.gray_plate.poisson_ratio=0.4999 --set solid.fixed_substep_dt_s=6.1e-6 "
+                           "--set output.vtk=false",
+                           "solid sub-step above its stability limit (planned)", "health.max_solid_step_ratio", false);
+}
+
+// time_step.fixed_dt_s: every step is the given one (the end time is a multiple of it).
+TEST(Cli, FixedTimeStepIsTakenAsGiven) {
+  const fs::path dir = fresh_dir("fixeddt");
+  const fs::path out = dir / "out";
+  const Result r = run_cli("run " + std::string(MPSFSI_SOURCE_DIR) + "/examples/dam_break/scene.toml --quiet --threads 1 "
+                           "--out " + out.string() + " --set simulation.end_time_s=0.002 --set output.vtk=false "
+                           "--set time_step.fixed_dt_s=1e-4");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"steps\": 20,"), std::string::npos) << summary;
+  const auto at = summary.find("\"time_step_s\"");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_NEAR(std::stod(summary.substr(summary.find("\"min\": ", at) + 7)), 1e-4, 1e-12);
+  EXPECT_NEAR(std::stod(summary.substr(summary.find("\"max\": ", at) + 7)), 1e-4, 1e-12);
+  fs::remove_all(dir);
 }
 
 // time_step.reference_speed_m_s: dt <= C l0 / U even where the particles are still slow (at rest at
