@@ -478,6 +478,14 @@ def case_perturbed(args):
           "--set=domain.max_m=[0.62,1.5]"], "rms_Z_vs_KO", "max_outside_band_Z"),
         ("oscillating plate, H / l0 = 5", "validate_oscillating_plate.py", 0, ["--h-over-l0", "5"], "period_err_pct",
          "amp_err_pct"),
+        # the remedy tried for the disordered solid (docs/stability.md findings): a stiffer hourglass
+        # control, and the resolution trend
+        ("oscillating plate, H / l0 = 5, hourglass alpha = 1", "validate_oscillating_plate.py", 0,
+         ["--h-over-l0", "5", "--set", "solid.hourglass_coefficient=1"], "period_err_pct", "amp_err_pct"),
+        ("oscillating plate, H / l0 = 10", "validate_oscillating_plate.py", 0, ["--h-over-l0", "10"], "period_err_pct",
+         "amp_err_pct"),
+        ("oscillating plate, H / l0 = 10, hourglass alpha = 1", "validate_oscillating_plate.py", 0,
+         ["--h-over-l0", "10", "--set", "solid.hourglass_coefficient=1"], "period_err_pct", "amp_err_pct"),
     ]
     rows = []
     for name, tool, body, extra, m1, m2 in (cases[:1] if args.ctest else cases):

@@ -314,6 +314,7 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
         x[i] = X[i];
       } else {
         v[i] = v_half[cs];
+        work_[k] += fe[i].dot(h * v[i]);  // the fluid's work on a particle with prescribed motion
         x[i] += h * v[i];
       }
     });

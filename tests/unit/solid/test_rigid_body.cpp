@@ -64,12 +64,22 @@ TEST(RigidBody, ConstraintWorkOfAPrescribedBodyIsMinusForceTimesVelocity) {
   const Range s = ps.range(Kind::Solid);
   for (Index i = s.begin; i < s.end; ++i) fe[i] = f;
   const Real dt = 1e-4;
+  const Real e0_gravity = solid->totals().gravity_energy_j;
   for (int k = 0; k < 10; ++k) (void)solid->advance(dt);
   const Real m = 1000.0 * l0 * l0;
   const Vec<2> g(0.0, -9.81);
   const Real expected = -static_cast<Real>(s.size()) * (f + m * g).dot(V) * 10 * dt;
   EXPECT_NEAR(solid->totals().constraint_work_j, expected, 1e-10 * std::abs(expected));  // m |V|^2 terms cancel
   EXPECT_EQ(solid->totals().load_work_j, 0.0);
+  // The external force does work on the moving body too, W_ext = N f . V t, and the energy balance
+  // E(t) - E(0) = W_ext + W_constraint closes (E: here only the gravity potential changes). Before
+  // W_ext counted the free particles only, a driven wedge showed the fluid's work on its keel as a
+  // balance error.
+  const Real w_ext = static_cast<Real>(s.size()) * f.dot(V) * 10 * dt;
+  const auto t = solid->totals();
+  EXPECT_NEAR(t.external_work_j, w_ext, 1e-10 * std::abs(w_ext));
+  const Real de = t.gravity_energy_j - e0_gravity;
+  EXPECT_NEAR(de, t.external_work_j + t.constraint_work_j, 1e-9 * std::abs(expected));
 }
 
 // An elastic bar whose left end is pulled at constant speed: everything the bar gains (kinetic +
