@@ -486,6 +486,8 @@ def case_perturbed(args):
          "amp_err_pct"),
         ("oscillating plate, H / l0 = 10, hourglass alpha = 1", "validate_oscillating_plate.py", 0,
          ["--h-over-l0", "10", "--set", "solid.hourglass_coefficient=1"], "period_err_pct", "amp_err_pct"),
+        ("oscillating plate, H / l0 = 10, hourglass alpha = 3", "validate_oscillating_plate.py", 0,
+         ["--h-over-l0", "10", "--set", "solid.hourglass_coefficient=3"], "period_err_pct", "amp_err_pct"),
     ]
     rows = []
     for name, tool, body, extra, m1, m2 in (cases[:1] if args.ctest else cases):
@@ -620,11 +622,19 @@ out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coa
   fixed (`time_step.fixed_dt_s`, `solid.fixed_substep_dt_s`). With the adaptive step, ν → 0.5 and
   100 m/s are not unstable: the step follows c_p and the spray-root speed, and the runs finish with
   finite values inside every health limit (§6 says why they are not validations).
-- **A disordered solid lattice costs accuracy.** The fluid cases from lattices perturbed by up to
-  0.3 l0 complete with errors of the same order as on the regular lattice, but the oscillating
-  plate's period error grows from 12 % (regular, H/l0 = 5) to 24 / 46 / 69 % at a = 0.1 / 0.2 / 0.3 l0:
-  the total-Lagrangian solid takes the perturbed lattice as its reference, and its uncorrected
-  operators lose accuracy with the disorder (docs/operators.md). Not cured in this session.
+- **A disordered solid lattice costs accuracy; a stiffer hourglass control halves the cost, it
+  does not cure it.** The fluid cases from lattices perturbed by up to 0.3 l0 complete with errors
+  of the same order as on the regular lattice. The oscillating plate's period error grows with the
+  disorder roughly as a²: +12 / +24 / +46 / +69 % at a = 0 / 0.1 / 0.2 / 0.3 l0 for H/l0 = 5 and
+  +4 / +12 / +28 / +46 % for H/l0 = 10 (§5): refining at fixed a/l0 shrinks it slowly. The corrected
+  F is exact for affine motion on any lattice (docs/solid.md §2); what the disorder adds are
+  non-affine, hourglass-like modes that F does not see and that soften the plate. The remedy of
+  method.md §5 for such modes, the hourglass control, tried at α = 1 (default 0.1): a = 0.3 falls to
+  +29 % (H/l0 = 5) and +18.5 % (H/l0 = 10), the regular lattice to +4.0 % and +2.0 %. Stiffer still
+  (α = 3, H/l0 = 10) brings a = 0.3 to +6.2 % but the regular lattice below its
+  reference (−1.9 %, amplitude −4.2 %): α trades one error for the other, so it is a per-scene
+  choice (`solid.hourglass_coefficient`), not a new default; changing the default would move every
+  solid and coupled validation case. Start solids from regular lattices (the scene builder does).
 
 ## 1. Wedge entry: the time-step stability map
 
@@ -684,9 +694,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--case", action="append", choices=list(CASES), help="run only these (default: all)")
     ap.add_argument("--quick", action="store_true", help="wedge map at 20 mm only")
-    ap.add_argument("--steps", type=int, default=200000, help="hydrostatic_long: steps of each model")
-    ap.add_argument("--wc-steps", type=int, default=0,
-                    help="hydrostatic_long: steps of the weakly compressible model (default: --steps)")
+    ap.add_argument("--steps", type=int, default=200000, help="hydrostatic_long: steps of the projection model")
+    ap.add_argument("--wc-steps", type=int, default=1000000,
+                    help="hydrostatic_long: steps of the weakly compressible model (its step is 8x shorter)")
     ap.add_argument("--plate-time", type=float, default=0.5, help="thin_plate: simulated time [s]")
     ap.add_argument("--periods", type=int, default=10000, help="free_body: oscillation periods")
     ap.add_argument("--existing", action="store_true", help="re-analyse runs already in out/stability")

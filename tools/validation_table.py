@@ -134,7 +134,7 @@ def static_plate(tag, quantity, corr):
         rs = rows[tag]
         ext = search(r"extrapolated to l0 -> 0 .*err_EB ([-+0-9.]+) %", out)
         col = [k for k in rs[0] if k.startswith("err_") and k != "err_EB_pct"][0]
-        return dict(l0="h/" + " h/".join(r["h_over_l0"] for r in rs), particles=ints(rs, "particles_solid") + " solid",
+        return dict(l0=" / ".join("h/" + r["h_over_l0"] for r in rs), particles=ints(rs, "particles_solid") + " solid",
                     steps=ints(rs, "substeps") + " sub-steps",
                     error=f"{quantity} {joined(rs, 'err_EB_pct', '+.1f')} % against the thin-plate formula ({joined(rs, col, '+.1f')} % "
                           f"against {corr}); extrapolated {f(ext, '+.2f')} %",
@@ -317,7 +317,8 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   model leaves out. The target (within the experimental spread) is therefore not met.
 - Hydrostatic tank: defaults GC gradient + dynamic stabilisation (the sweep that chose them is in
   docs/fluid.md §9a). Known limit: small pressure wiggles start at the free surface after about 1 s
-  and grow slowly (docs/stability.md §3 runs the tank for 4·10⁴ to 10⁶ steps).
+  and grow slowly (docs/stability.md §3 runs the tank for 2·10⁵ projection and 10⁶ weakly
+  compressible steps).
 - Dam break wall pressure: T = t sqrt(g/H), p/(ρgH); sensors S1–S4 at 3, 15, 30, 80 mm on the
   downstream wall, probes of radius max(1.5 l0, 4.2 mm) on the wall face; centred moving average
   over 0.05 in T before the impact/peak metrics. The impact is checked at the lowest sensor whose
