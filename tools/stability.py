@@ -607,9 +607,12 @@ out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coa
   measured limit is now a named check (`health.max_solid_step_ratio` = 1.15, docs/reliability.md),
   so such a run stops at its first step; the map's S ≥ 1.2 rows were run before the check existed
   and show the blow-ups themselves.
-- **S does not change the answer, C does.** w_B(2.2 ms) is the same to 0.1 % for S = 0.1–0.8, while
-  the fluid Courant number moves it by +3 to +6 % (C = 0.1), −3 to −8 % (0.3), −11 to −13 % (0.5)
-  and −11 to −15 % (1.0, still stable): the fluid step's time error, not a stability limit, bounds C.
+- **S does not change the answer, C does.** w_B(2.2 ms) is the same to 0.2 % for S = 0.1–0.8 at
+  20 and at 10 mm, while the fluid Courant number moves it. At 20 mm: +3 to +6 % (C = 0.1), −3 to
+  −8 % (0.3), −11 to −13 % (0.5) and −11 to −15 % (1.0, still stable). At 10 mm (the cross of the
+  map, all 21 runs finished): −1.6 to +0.5 % (C = 0.1), +0.5 to +4.1 % (0.3), −1.3 to −10.5 % (0.5).
+  So the fluid step's time error, not a stability limit, bounds C, and the default C = 0.2 is
+  within 1.6 % of C = 0.1 at 10 mm.
 - **Thin plates hold the water.** No fluid particle crossed the 2- or the 3-layer plate; the plate's
   energy follows the work the water did on it to within 5e-7 J/m.
 - **Long runs stay bounded** (still tank, free elastic body: see §3, §4) and **disordered starts
