@@ -7,21 +7,24 @@ Usage:  /usr/bin/python3 tools/stability.py [--case NAME]... [--quick] [--existi
 Cases (docs/stability.md explains each and what counts as a pass):
   wedge_map    30 m/s wedge entry, aluminium / steel / tin: fluid Courant number x solid time-step
                safety factor swept (full grid at l0 = 20 mm, a cross through the defaults at 10 mm
-               (--quick: the 10 mm defaults of the validation runs instead), the defaults at 6.67 mm
-               reused from the validation runs in out/validation/wedge):
+               (--quick: the 10 mm defaults of the validation runs instead), the largest C (aluminium:
+               and S) at 6.67 mm, and the defaults at 6.67 and 5 mm reused from the validation runs in
+               out/validation/wedge):
                finished or not, why it stopped, w_B(2.2 ms) against the default factors, worst det F,
                worst n/n0. Writes a map PNG per resolution.
   thin_plate   a dam-break surge on a plate of 2 and of 3 particle layers: crossings, plate energy.
-  hydrostatic_long   the 1 m still tank for many steps (default 2e5; --steps N): volume drift,
-               spurious velocity, surface noise, wall pressure, for both fluid models.
+  hydrostatic_long   the 1 m still tank for many steps (projection --steps, default 2e5; weakly
+               compressible --wc-steps, default 1e6): volume drift, spurious velocity, surface
+               noise, wall pressure.
   free_body    a free elastic block for --periods oscillation periods (default 1e4): energy drift,
                linear and angular momentum.
   perturbed    still tank, dam-break front and oscillating plate from lattices perturbed by up to
                0.3 l0: the runs complete, their validation metrics against the regular lattice.
   unstable     deliberately unstable inputs (fluid step 5x the default Courant limit, solid step 5x
-               its measured limit 1.15, nu -> 0.5, a 100 m/s wedge): each must stop with exit code 3
-               and a diagnosis (time, step, particle, limit) or finish with finite output; never
-               NaN output with exit code 0.
+               its measured limit 1.15, nu -> 0.5 and a 100 m/s wedge with the nominal step held
+               fixed, and the last two with the adaptive step): each must stop with exit code 3 and
+               a diagnosis (time, step, particle, limit) or finish with finite output; never NaN
+               output with exit code 0.
 Every run writes under out/stability/<case>/...; with --existing the runs already there are
 re-analysed (missing ones are run). Exit code 1 when a pass condition fails.
 """
@@ -144,7 +147,7 @@ DEFAULT_C, DEFAULT_S = 0.2, 0.2
 
 
 def wedge_runs(quick, ctest=False):
-    """(material, l0, courant, solid) tuples: full grid at 20 mm, cross at 10 mm."""
+    """(material, l0, courant, solid) tuples: full grid at 20 mm, cross at 10 mm, the largest C (and for aluminium S) at 6.67 mm."""
     if ctest:
         return [("aluminium", 0.02, DEFAULT_C, DEFAULT_S)]
     runs = []
@@ -158,6 +161,11 @@ def wedge_runs(quick, ctest=False):
             for s in SOLID:
                 if s != DEFAULT_S:
                     runs.append((m, 0.01, DEFAULT_C, s))
+            # the largest swept fluid factor at the third resolution (the defaults there are reused;
+            # S changed w_B by <= 0.2 % at 20 and 10 mm, so its largest value runs for aluminium only)
+            runs.append((m, 0.04 / 6, COURANT[-1], DEFAULT_S))
+            if m == "aluminium":
+                runs.append((m, 0.04 / 6, DEFAULT_C, SOLID[-1]))
     return runs
 
 
@@ -381,24 +389,48 @@ def case_hydrostatic_long(args):
         if os.path.isfile(os.path.join(out, "summary.json")):
             with open(os.path.join(out, "summary.json")) as f:
                 summ = json.load(f)
-        rows.append({**vals, "model": name, "steps": summ.get("steps") if summ else None,
+        drift = probe_drift(out, "p_near_floor", 0.9 * RHO_G_H)
+        rows.append({**vals, "model": name, "steps": summ.get("steps") if summ else None, "p_drift": drift,
                      "t_end": summ.get("physical_time_s", t_end) if summ else t_end,  # what ran (--existing)
                      "status": summ.get("status") if summ else "no summary",
                      "wall_s": summ.get("wall_time_s") if summ else None})
     return rows
 
 
+RHO_G_H = 1000.0 * 9.81 * 1.0  # the still tank: 1 m of water
+
+
+def probe_drift(out, column, reference):
+    """Mean of a probe over the first and the last 10 % of the run, against `reference`: (early, late)."""
+    try:
+        pr = mt.read_probes(out)
+        t, v = pr["time_s"], pr[column]
+    except (OSError, KeyError, ValueError, IndexError):
+        return None
+    if len(t) < 20:
+        return None
+    t_end = t[-1]
+    early = [x for tt, x in zip(t, v) if tt <= 0.1 * t_end]
+    late = [x for tt, x in zip(t, v) if tt >= 0.9 * t_end]
+    return sum(early) / len(early) / reference - 1, sum(late) / len(late) / reference - 1
+
+
 def hydrostatic_markdown(rows):
     lines = ["The 1 m tank of examples/hydrostatic_tank (l0 = 20 mm, 2 500 fluid particles), one thread. Volume "
              "drift: mean n/n0 of the interior between the first and the last checkpoint (after 10 % of the run); "
              "spurious speed: RMS and max |u| at the end over sqrt(g H); surface noise: standard deviation of the "
-             "column tops at the end in l0; floor: wall pressure at the end against rho g H.", "",
+             "column tops at the end in l0; floor: wall pressure at the end against rho g H; pressure drift: the "
+             "probe 0.1 H above the bed (p_near_floor), its mean over the first and over the last 10 % of the run "
+             "against 0.9 rho g H.", "",
              "| model | steps | simulated [s] | status | wall [s] | volume drift | RMS / max speed [sqrt(gH)] | "
-             "surface noise [l0] | floor error |", "|---|---:|---:|---|---:|---:|---:|---:|---:|"]
+             "surface noise [l0] | floor error | pressure 0.1 H above the bed: first / last 10 % |",
+             "|---|---:|---:|---|---:|---:|---:|---:|---:|---|"]
     for r in rows:
+        d = r.get("p_drift")
+        drift = f"{100 * d[0]:+.1f} % / {100 * d[1]:+.1f} %" if d else "–"
         lines.append(f"| {r['model']} | {fmt(r['steps'], '.0f')} | {r['t_end']:.0f} | {r['status']} | "
                      f"{fmt(r['wall_s'], '.0f')} | {r.get('volume_drift', '–')} | {r.get('rms_speed_sqrt_gH', '–')} / "
-                     f"{r.get('max_speed_sqrt_gH', '–')} | {r.get('surface_std_l0', '–')} | {r.get('floor_error', '–')} |")
+                     f"{r.get('max_speed_sqrt_gH', '–')} | {r.get('surface_std_l0', '–')} | {r.get('floor_error', '–')} | {drift} |")
     return "\n".join(lines)
 
 
@@ -592,16 +624,18 @@ def unstable_markdown(rows):
 
 TEMPLATE = """# Stability
 
-Where the method holds and where it breaks, from deliberate hard cases. Everything between the
-generated markers is written by `/usr/bin/python3 tools/stability.py --update-docs` (runs under
-out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coarse subset
+Where the method holds and where it breaks, from deliberate hard cases. This file is written whole
+by `/usr/bin/python3 tools/stability.py --update-docs` (runs under out/stability/; `--case NAME` for
+one case, whose block is replaced while the others are kept; `--existing` to re-analyse): the
+findings below from the tool's template, every table and plot from the runs. Its coarse subset
 (`--ctest`) is the CTest `validation.stability_coarse` (tests/validation/CMakeLists.txt says what it runs).
 
 ## What the suite found (2026-12-12)
 
 - **Defaults are stable on every case.** Every run at the default factors (fluid Courant C = 0.2,
-  solid safety S = 0.2) finished, at every resolution and for all three materials; the automatic
-  time step never picked an unstable value.
+  solid safety S = 0.2) finished, at every resolution (20, 10, 6.67, 5 mm) and for all three
+  materials; the automatic time step never picked an unstable value. The one fluid blow-up of the
+  map is at C = 0.5, 2.5× the default (steel, 6.67 mm).
 - **The solid sub-step breaks at S ≈ 1.15–1.2.** On the 20 mm wedge map every run at S ≥ 1.2 inverted
   a solid particle within a few steps (tin at C ≤ 0.2 and S = 1.2 excepted), none at S ≤ 0.8. That
   measured limit is now a named check (`health.max_solid_step_ratio` = 1.15, docs/reliability.md),
@@ -611,12 +645,19 @@ out/stability/; `--case NAME` for one case, `--existing` to re-analyse). Its coa
   20 and at 10 mm, while the fluid Courant number moves it. At 20 mm: +3 to +6 % (C = 0.1), −3 to
   −8 % (0.3), −11 to −13 % (0.5) and −11 to −15 % (1.0, still stable). At 10 mm (the cross of the
   map, all 21 runs finished): −1.6 to +0.5 % (C = 0.1), +0.5 to +4.1 % (0.3), −1.3 to −10.5 % (0.5).
-  So the fluid step's time error, not a stability limit, bounds C, and the default C = 0.2 is
-  within 1.6 % of C = 0.1 at 10 mm.
+  At 6.67 mm, C = 0.5: aluminium −1.8 %, tin −2.1 %, and **steel blew up** at 1.65 ms (a fluid
+  particle at 3.4 km/s at the spray root, x = −0.43 m, stopped by the Courant check with exit code 3). So the
+  stable range of C narrows as l0 falls (C = 1 ran at 20 mm, C = 0.5 fails at 6.67 mm). At the
+  default C = 0.2 every run finished down to 5 mm, within 1.6 % of C = 0.1 at 10 mm; C ≤ 0.3 is
+  the range to use.
 - **Thin plates hold the water.** No fluid particle crossed the 2- or the 3-layer plate; the plate's
   energy follows the work the water did on it to within 5e-7 J/m.
-- **Long runs stay bounded** (still tank, free elastic body: see §3, §4) and **disordered starts
-  converge** (§5).
+- **Long runs stay bounded** (§3, §4), **disordered starts converge** (§5). The projection still
+  tank over 2·10⁵ steps (200 s) keeps its volume to 2·10⁻⁴ and its pressure to 0.7 %. The weakly
+  compressible tank over 10⁶ steps (129 s) keeps its volume to 6·10⁻⁴ and stays bounded, but its
+  pressure drifts: 0.1 H above the bed it is +5 % over the first tenth of the run and +36 % over
+  the last, about +0.3 % of ρgH per simulated second. So use that model for short events (impacts,
+  up to a few seconds), not for long holds. Not cured in this session.
 - **A step over its limit stops the run** (§6). Every input whose fluid or solid step is beyond
   its limit stops with exit code 3 within a few steps and names the particle and the limit: C = 1
   (step 4), S = 5.75 (before step 1), ν → 0.5 and 100 m/s with the step of the nominal input held
