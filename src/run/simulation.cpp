@@ -204,8 +204,7 @@ class Simulation {
     const Real limit = scene_.health.max_courant_number;
     stats_.record("courant_number", dt * umax / l0);  // summary.json solver.courant_number: the margin
     if (!(dt * umax / l0 > limit)) return;
-    Index i = fl.begin;  // the smallest index of the fastest particle (a serial scan, only on failure)
-    while (i < fl.end && u[i].norm() < umax) ++i;
+    const Index i = fastest_particle(fl.begin, fl.end).first;
     std::ostringstream what, lim;
     what << "fluid particle faster than the time step allows: dt |u| / l0 = " << std::setprecision(4) << dt * umax / l0
          << " (dt = " << dt << " s, |u| = " << umax << " m/s, l0 = " << l0 << " m)";
@@ -235,6 +234,16 @@ class Simulation {
     std::ostringstream lim;
     lim << "domain " << format_position<Dim>(lo) << " to " << format_position<Dim>(hi);
     throw NumericalFailure(site, "particle left the domain", lim.str());
+  }
+
+  /// The fastest particle of [begin, end) and its speed |u|: the smallest index among equals, or the
+  /// first whose speed is not a number (serial scan, only when a check has failed). {begin, 0} if empty.
+  std::pair<Index, Real> fastest_particle(Index begin, Index end) const {
+    const auto u = particles_[particles_.velocity];
+    const Real umax = reduce_max(begin, end, [&](Index i) { return u[i].norm(); }, 0.0);
+    Index i = begin;
+    while (i + 1 < end && u[i].norm() < umax) ++i;
+    return {i, umax};
   }
 
   /// FailureSite of particle i at the current time and step.
@@ -321,12 +330,9 @@ class Simulation {
     max_energy_ratio_ = std::max(max_energy_ratio_, e / budget);
     const Real limit = scene_.health.max_energy_ratio;
     if (e <= limit * budget) return;
-    // Name the fastest moving particle (the smallest index among equals).
-    const auto u = particles_[particles_.velocity];
+    // Name the fastest moving particle.
     const Index end = particles_.range(Kind::Solid).end;
-    const Real umax = reduce_max(0, end, [&](Index i) { return u[i].norm(); }, 0.0);
-    Index i = 0;
-    while (i + 1 < end && u[i].norm() < umax) ++i;
+    const auto [i, umax] = fastest_particle(0, end);
     std::ostringstream what, lim;
     what << "energy growth: mechanical energy " << e << " J = " << e / budget << " x (E(0) + W_in) = " << budget
          << " J (fastest particle, |u| = " << umax << " m/s)";
@@ -424,10 +430,7 @@ class Simulation {
     const Real limit = scene_.health.max_solid_step_ratio;
     if (ratio <= limit || !std::isfinite(cp)) return;
     const Range s = particles_.range(Kind::Solid);
-    const auto v = particles_[particles_.velocity];
-    Index fastest = s.begin;
-    for (Index i = s.begin; i < s.end; ++i)
-      if (!(v[i].norm() <= v[fastest].norm())) fastest = i;
+    const Index fastest = fastest_particle(s.begin, s.end).first;
     std::ostringstream what, lim;
     what << "solid sub-step above its stability limit " << (planned ? "(planned)" : "(in the step)") << ": dt_s (c_p + |v|max) / l0 = "
          << std::setprecision(4) << ratio << " (dt_s = " << substep_dt_s << " s, c_p = " << cp
