@@ -444,9 +444,8 @@ class Simulation {
   /// Before a step of dt: the sub-step the solid will take (as ElasticSolid::advance and the
   /// coupled sub-cycling choose it) against the limit.
   void check_planned_solid_step(Real dt) const {
-    if (!solid_) return;
+    if (!solid_ || !solid_->has_elastic_substeps()) return;  // e.g. bodies with prescribed motion only
     const Real stable = solid_->stable_dt();
-    if (!std::isfinite(stable)) return;  // bodies with prescribed motion only: no elastic sub-step
     const int n = std::max(1, static_cast<int>(std::ceil(dt / stable * (1 - 1e-12))));
     const Range s = particles_.range(Kind::Solid);
     const auto v = particles_[particles_.velocity];
@@ -462,8 +461,7 @@ class Simulation {
     stats_.record("solid_max_speed_m_s", st.max_speed_m_s);
     stats_.record("solid_min_jacobian", st.min_jacobian);
     stats_.add_time("solid", st.wall_s);
-    // Bodies with prescribed motion only: no elastic sub-step, nothing to limit (stable_dt is inf).
-    if (st.substeps > 0 && std::isfinite(solid_->stable_dt())) check_solid_step(st.substep_dt_s, st.max_speed_m_s, false);
+    if (st.substeps > 0 && solid_->has_elastic_substeps()) check_solid_step(st.substep_dt_s, st.max_speed_m_s, false);
     if (!(st.min_jacobian > 0)) {
       const FailureSite site = st.min_jacobian_particle >= 0 ? site_of(st.min_jacobian_particle)
                                                              : FailureSite{time_s_, step_, -1, -1, "solid", ""};

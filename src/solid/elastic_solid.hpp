@@ -103,6 +103,9 @@ class ElasticSolid {
   /// dt_s = C_s l0 / (max c_p + max |v|) [s]; infinite when every particle is constrained (a rigid
   /// body with prescribed motion: no elastic wave, no internal force is computed).
   [[nodiscard]] Real stable_dt() const;
+  /// False when every solid particle is clamped or prescribed (no elastic sub-step, stable_dt() is
+  /// infinite): the sub-step checks have nothing to limit.
+  [[nodiscard]] bool has_elastic_substeps() const { return max_wave_speed_ > 0 && !all_constrained_; }
   /// Advance by dt in n = ceil(dt / stable_dt()) equal sub-steps.
   SolidStepStats advance(Real dt);
   /// Advance by n sub-steps of dt_sub each, with the field external_force_field() held fixed
