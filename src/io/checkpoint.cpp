@@ -166,6 +166,15 @@ CheckpointInfo read_header(const H5::H5File& file, const std::filesystem::path& 
   };
   read_group("scalars", info.state.scalars, PredType::NATIVE_DOUBLE);
   read_group("integers", info.state.integers, PredType::NATIVE_INT64);
+  if (file.nameExists("texts")) {
+    const H5::Group g = file.openGroup("texts");
+    for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
+      const std::string name = g.getObjnameByIdx(i);
+      const H5::DataSet ds = g.openDataSet(name);
+      if (ds.getTypeClass() != H5T_STRING) fail(path, "/texts/" + name + " is not a string");
+      ds.read(info.state.texts[name], ds.getStrType());
+    }
+  }
 
   if (!file.nameExists("fields")) fail(path, "missing group /fields");
   const H5::Group fields = file.openGroup("fields");
@@ -228,6 +237,14 @@ void write_checkpoint(const std::filesystem::path& path, const ParticleSystem<Di
         H5::Group integers = file.createGroup("integers");
         for (const auto& [key, value] : state.integers)
           write_attribute(integers, key, value, PredType::STD_I64LE, PredType::NATIVE_INT64);
+        if (!state.texts.empty()) {
+          H5::Group texts = file.createGroup("texts");
+          for (const auto& [key, value] : state.texts) {
+            check_field_name(key);
+            H5::DataSet t = texts.createDataSet(key, st, H5::DataSpace(H5S_SCALAR));
+            t.write(value, st);
+          }
+        }
 
         H5::Group fields = file.createGroup("fields");
         for (std::size_t k = 0; k < reg.field_count(); ++k) {

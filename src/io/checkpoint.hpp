@@ -9,6 +9,8 @@
 //                         (a dataset, not an attribute, because HDF5 attributes are limited to 64 KiB)
 //   /scalars              group; one float64 attribute per CheckpointState::scalars entry
 //   /integers             group; one int64 attribute per CheckpointState::integers entry
+//   /texts                group (optional: absent in checkpoints written before it); one scalar
+//                         variable-length UTF-8 string dataset per CheckpointState::texts entry
 //   /fields/NAME          one dataset per field with FieldInfo::checkpoint == true, shape
 //                         [particle_count, components], its native scalar type (little-endian
 //                         float64, int32 or uint8), Eigen's column-major component order;
@@ -39,6 +41,7 @@ struct CheckpointState {
   std::string resolved_scene;                   ///< resolved scene text, for provenance and restart checks
   std::map<std::string, Real> scalars;          ///< named real values (next output time, ...)
   std::map<std::string, std::int64_t> integers; ///< named integer values (output counter, next id, ...)
+  std::map<std::string, std::string> texts;     ///< named texts of any length (the retry log, ...)
 };
 
 /// Description of one field dataset in a checkpoint file.

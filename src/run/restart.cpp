@@ -74,7 +74,7 @@ CheckpointState RunState<Dim>::restore(const std::filesystem::path& path) {
   HistoryArchive<Dim> archive(state, ps_, true, path.string());
   exchange_history(archive);
   restored_from_ = path;
-  restored_clock_ = CheckpointState{state.time_s, state.step, state.dt_s, {}, {}, {}};
+  restored_clock_ = CheckpointState{state.time_s, state.step, state.dt_s, {}, {}, {}, {}};
   baselines_continued_ = archive.baselines();
   restart_warning_.clear();
   if (!baselines_continued_) {
@@ -114,8 +114,8 @@ RunProgress RunState<Dim>::restore_last_good() {
   if (!last_good_fields_.taken()) throw std::logic_error("RunState::restore_last_good: no last good state kept");
   last_good_fields_.restore(ps_.fields());  // every field, the models' restart_* copies included
   // The same exchange as capture(): every model's history and the run's baselines and running
-  // figures (statistics, health), so a rejected try leaves no trace in summary.json.
-  HistoryArchive<Dim> archive(last_good_state_, ps_, true, "the last good state");
+  // figures (statistics, health), so a rejected try leaves no trace in summary.json but its entry in the retry log.
+  HistoryArchive<Dim> archive(last_good_state_, ps_, true, "the last good state", true);
   exchange_history(archive);
   return RunProgress{last_good_state_.step, last_good_state_.time_s};
 }

@@ -51,9 +51,13 @@ template <int Dim>
 class HistoryArchive {
  public:
   /// loading: read from `state` (a missing key is an error naming `source`); else write into it.
-  HistoryArchive(CheckpointState& state, ParticleSystem<Dim>& particles, bool loading, std::string source)
-      : state_(state), ps_(particles), loading_(loading), source_(std::move(source)) {}
+  /// rejected_try: loading the last good state after a rejected try, within the same run (not a
+  /// restart): what only records the run's history (the retry log) is then kept as it is.
+  HistoryArchive(CheckpointState& state, ParticleSystem<Dim>& particles, bool loading, std::string source,
+                 bool rejected_try = false)
+      : state_(state), ps_(particles), loading_(loading), rejected_try_(rejected_try), source_(std::move(source)) {}
   [[nodiscard]] bool loading() const { return loading_; }
+  [[nodiscard]] bool rejected_try() const { return rejected_try_; }
   [[nodiscard]] const CheckpointState& state() const { return state_; }
 
   /// The run's baselines (E(0), W_in(0), the initial momenta and totals, the running statistics of
@@ -67,6 +71,7 @@ class HistoryArchive {
 
   void scalar(const std::string& key, Real& value) { exchange(state_.scalars, key, value); }
   void integer(const std::string& key, std::int64_t& value) { exchange(state_.integers, key, value); }
+  void text(const std::string& key, std::string& value) { exchange(state_.texts, key, value); }
   /// values[k] of particle begin + k of range r, carried by the checkpoint field `field` (registered
   /// by the model when it was built, so that checkpoints and the last good state hold it).
   template <class T>
@@ -94,6 +99,7 @@ class HistoryArchive {
   CheckpointState& state_;
   ParticleSystem<Dim>& ps_;
   bool loading_;
+  bool rejected_try_;
   std::string source_;
 };
 

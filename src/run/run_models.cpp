@@ -235,11 +235,12 @@ std::optional<std::pair<std::string, JsonValue>> SolidRunModel<Dim>::summary(con
 
 template <int Dim>
 CouplingRunModel<Dim>::CouplingRunModel(ParticleSystem<Dim>& particles, FluidRunModel<Dim>& fluid,
-                                        SolidRunModel<Dim>& solid, const CouplingParams& params, Real l0,
-                                        Real rejection_residual)
+                                        SolidRunModel<Dim>& solid, const CouplingSpec& spec, Real l0,
+                                        const TimeStepSpec& ts)
     : ps_(particles), fluid_(fluid), solid_(solid),
-      coupled_(std::make_unique<CoupledStep<Dim>>(particles, fluid.fluid(), solid.solid(), params)), params_(params),
-      l0_(l0), rejection_residual_(rejection_residual) {
+      coupled_(std::make_unique<CoupledStep<Dim>>(particles, fluid.fluid(), solid.solid(), spec)), params_(spec),
+      l0_(l0), rejection_residual_(spec.rejection_residual), step_residual_target_(spec.step_residual_target),
+      cap_growth_(ts.retry_growth_factor), max_dt_s_(ts.max_dt_s) {
   fluid.set_driven();
   solid.set_driven();
   auto& fields = ps_.fields();
@@ -252,13 +253,13 @@ CouplingRunModel<Dim>::CouplingRunModel(ParticleSystem<Dim>& particles, FluidRun
 
 template <int Dim>
 Real CouplingRunModel<Dim>::stable_dt(const TimeStepSpec& ts) const {
-  if (!(last_max_solid_acceleration_ > 0) || !(ts.interface_acceleration_factor > 0))
-    return std::numeric_limits<Real>::infinity();
-  return ts.interface_acceleration_factor * std::sqrt(l0_ / last_max_solid_acceleration_);
+  if (!(last_max_solid_acceleration_ > 0) || !(ts.interface_acceleration_factor > 0)) return residual_cap_s_;
+  return std::min(residual_cap_s_, ts.interface_acceleration_factor * std::sqrt(l0_ / last_max_solid_acceleration_));
 }
 
 template <int Dim>
 void CouplingRunModel<Dim>::advance(Real dt, StepContext<Dim>& ctx) {
+  if (std::isfinite(residual_cap_s_) && dt >= residual_cap_s_ * (1 - 1e-12)) ++residual_capped_steps_;
   const Range sr = ps_.range(Kind::Solid);
   const auto v = ps_[ps_.velocity];
   v_start_.assign(v.begin() + sr.begin, v.begin() + sr.end);
@@ -283,6 +284,15 @@ void CouplingRunModel<Dim>::advance(Real dt, StepContext<Dim>& ctx) {
                (st.pair_momentum_to_fluid_kg_m_s + st.pair_momentum_to_solid_kg_m_s).norm());
   last_passes_ = st.passes;
   last_residual_ = st.interface_residual;
+  // The residual cap (docs/coupling.md §9). A rejected try sets it too; the retried step that is
+  // accepted then sets it again from its own residual.
+  const bool unconverged = params_.sub_iterations_max > 1 && st.passes >= params_.sub_iterations_max;
+  if (step_residual_target_ > 0 && unconverged && st.interface_residual > step_residual_target_) {
+    residual_cap_s_ = dt * std::max(Real(0.5), step_residual_target_ / st.interface_residual);
+  } else if (std::isfinite(residual_cap_s_)) {
+    residual_cap_s_ *= cap_growth_;
+    if (max_dt_s_ > 0 && residual_cap_s_ >= max_dt_s_) residual_cap_s_ = std::numeric_limits<Real>::infinity();
+  }
 }
 
 template <int Dim>
@@ -307,11 +317,23 @@ void CouplingRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   // The interface acceleration of the last step (the coupling's step limit): only in checkpoints
   // written since it exists; an older checkpoint continues without it for its first step.
   static const std::string accel_key = "coupling_last_max_solid_acceleration_m_s2";
+  // The residual cap: only while it holds, so that the checkpoints of a run it never capped are
+  // those of before.
+  static const std::string cap_key = "coupling_residual_cap_s", capped_key = "coupling_residual_capped_steps";
   if (a.loading()) {
     const auto it = a.state().scalars.find(accel_key);
     last_max_solid_acceleration_ = it != a.state().scalars.end() ? it->second : 0.0;
+    const auto cap = a.state().scalars.find(cap_key);
+    residual_cap_s_ = cap != a.state().scalars.end() ? cap->second : std::numeric_limits<Real>::infinity();
+    const auto capped = a.state().scalars.find(capped_key);
+    residual_capped_steps_ = capped != a.state().scalars.end() ? static_cast<std::int64_t>(capped->second) : 0;
   } else {
     a.scalar(accel_key, last_max_solid_acceleration_);
+    if (std::isfinite(residual_cap_s_)) a.scalar(cap_key, residual_cap_s_);
+    if (residual_capped_steps_ > 0) {
+      Real capped = static_cast<Real>(residual_capped_steps_);
+      a.scalar(capped_key, capped);
+    }
   }
   a.scalar("coupling_omega", h.omega);
   a.scalar("coupling_interface_work_j", h.interface_work_j);
@@ -338,6 +360,9 @@ std::optional<std::pair<std::string, JsonValue>> CouplingRunModel<Dim>::summary(
   s.set("linear_momentum_initial_kg_m_s", json_vector<Dim>(momentum_initial_));
   s.set("linear_momentum_final_kg_m_s", json_vector<Dim>(coupled_->total_linear_momentum()));
   s.set("interface_work_J", coupled_->interface_work_j());
+  // The coupling's residual step limit (docs/coupling.md §9): its target and the tries it set the step of.
+  s.set("step_residual_target", step_residual_target_);
+  s.set("residual_capped_steps", residual_capped_steps_);
   return std::pair{std::string("coupling"), std::move(s)};
 }
 
@@ -360,6 +385,22 @@ void ProbeRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
 
 // ---- step rejection and retry ---------------------------------------------------------------------
 
+namespace {
+
+JsonValue retry_log_entry(Real time_s, std::int64_t step, Real dt_s, const std::string& cause, const std::string& reason,
+                          Real next_dt_s) {
+  JsonValue e = JsonValue::object();
+  e.set("time_s", time_s);
+  e.set("step", step);
+  e.set("dt_tried_s", dt_s);
+  e.set("cause", cause);
+  e.set("reason", reason);
+  e.set("dt_retried_s", next_dt_s);
+  return e;
+}
+
+}  // namespace
+
 template <int Dim>
 bool StepRetryModel<Dim>::may_retry(int retry, Real dt) const {
   if (ts_.fixed_dt_s > 0 || retry >= ts_.max_retries) return false;  // a fixed step is the user's
@@ -372,14 +413,14 @@ void StepRetryModel<Dim>::record_retry(Real time_s, std::int64_t step, Real dt_s
   ++retries_;
   if (logged_ >= kLogLimit) return;
   ++logged_;
-  JsonValue e = JsonValue::object();
-  e.set("time_s", time_s);
-  e.set("step", step);
-  e.set("dt_tried_s", dt_s);
-  e.set("cause", std::string(failure ? "health_check" : "coupling_not_converged"));
-  e.set("reason", reason);
-  e.set("dt_retried_s", next_dt_s);
-  log_.push_back(std::move(e));
+  const std::string cause = failure ? "health_check" : "coupling_not_converged";
+  std::string line_reason = reason;
+  std::replace_if(line_reason.begin(), line_reason.end(), [](char ch) { return ch == '\t' || ch == '\n'; }, ' ');
+  log_.push_back(retry_log_entry(time_s, step, dt_s, cause, line_reason, next_dt_s));
+  char numbers[160];
+  std::snprintf(numbers, sizeof numbers, "%.17g\t%lld\t%.17g\t%.17g\t", time_s, static_cast<long long>(step), dt_s,
+                next_dt_s);
+  log_text_ += numbers + cause + "\t" + line_reason + "\n";
 }
 
 template <int Dim>
@@ -399,12 +440,50 @@ template <int Dim>
 void StepRetryModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   // Only while a cap holds: the checkpoints of a run without retries are those of before.
   static const std::string key = "time_step_retry_cap_s";
+  // The counts and the log (summary.json time_step_retries): only once a step was retried.
+  static const std::string counts = "time_step_retry_counts", smallest = "time_step_retry_smallest_dt_s",
+                           log = "time_step_retry_log";
   if (!a.loading()) {
     if (std::isfinite(cap_s_)) a.scalar(key, cap_s_);
+    if (retries_ == 0 && unconverged_accepted_ == 0) return;
+    for (auto [name, value] : {std::pair{".retries", &retries_}, std::pair{".steps_retried", &steps_retried_},
+                               std::pair{".unconverged_accepted", &unconverged_accepted_}})
+      a.integer(counts + name, *value);
+    if (std::isfinite(smallest_dt_s_)) a.scalar(smallest, smallest_dt_s_);
+    a.text(log, log_text_);
     return;
   }
   const auto it = a.state().scalars.find(key);
   cap_s_ = it != a.state().scalars.end() ? it->second : std::numeric_limits<Real>::infinity();
+  if (a.rejected_try()) return;  // the tries of this step stay logged and counted
+  const auto& ints = a.state().integers;
+  const auto count = [&](const char* name) {
+    const auto c = ints.find(counts + name);
+    return c != ints.end() ? c->second : std::int64_t{0};
+  };
+  retries_ = count(".retries");
+  steps_retried_ = count(".steps_retried");
+  unconverged_accepted_ = count(".unconverged_accepted");
+  const auto sm = a.state().scalars.find(smallest);
+  smallest_dt_s_ = sm != a.state().scalars.end() ? sm->second : std::numeric_limits<Real>::infinity();
+  const auto text = a.state().texts.find(log);
+  log_text_ = text != a.state().texts.end() ? text->second : std::string();
+  log_ = JsonValue::array();
+  logged_ = 0;
+  std::istringstream lines(log_text_);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream f(line);
+    std::string time, step, dt, next, cause, reason;
+    std::getline(f, time, '\t');
+    std::getline(f, step, '\t');
+    std::getline(f, dt, '\t');
+    std::getline(f, next, '\t');
+    std::getline(f, cause, '\t');
+    std::getline(f, reason);
+    log_.push_back(retry_log_entry(std::strtod(time.c_str(), nullptr), std::stoll(step), std::strtod(dt.c_str(), nullptr),
+                                   cause, reason, std::strtod(next.c_str(), nullptr)));
+    ++logged_;
+  }
 }
 
 template <int Dim>
@@ -440,7 +519,7 @@ RunModels<Dim> make_run_models(const Scene& scene, ParticleSystem<Dim>& particle
   // Fluid and solid in one scene: the coupled step (src/interface, docs/coupling.md).
   if (fluid && solid)
     models.push_back(std::make_unique<CouplingRunModel<Dim>>(particles, *fluid, *solid, scene.coupling,
-                                                             scene.particle_spacing_m, scene.coupling.rejection_residual));
+                                                             scene.particle_spacing_m, scene.time_step));
   models.push_back(std::make_unique<ProbeRunModel<Dim>>(particles, probes));
   return models;
 }

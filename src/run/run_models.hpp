@@ -77,14 +77,20 @@ template <int Dim>
 class CouplingRunModel final : public RunModel<Dim> {
  public:
   /// Couples the two models (they become driven by it); both must outlive it.
-  /// l0: the particle spacing [m]; rejection_residual: coupling.rejection_residual.
+  /// l0: the particle spacing [m]; spec: the [coupling] table (its rejection residual and step
+  /// residual target); ts: the [time_step] table (the cap's growth factor and the largest step).
   CouplingRunModel(ParticleSystem<Dim>& particles, FluidRunModel<Dim>& fluid, SolidRunModel<Dim>& solid,
-                   const CouplingParams& params, Real l0, Real rejection_residual);
+                   const CouplingSpec& spec, Real l0, const TimeStepSpec& ts);
 
-  /// The coupling's own limit (docs/coupling.md §9): the interface may not change its velocity by
-  /// more than the fluid's acceleration limit allows, dt <= c_s sqrt(l0 / |a_s|max) with c_s =
-  /// time_step.interface_acceleration_factor and |a_s|max = max |v_s^{n+1} - v_s^n| / dt of the solid
-  /// particles over the last step (the solid's response inside one fluid step).
+  /// The coupling's own limits (docs/coupling.md §9), the smaller of:
+  /// - the residual cap: a step that ended unconverged (coupling.sub_iterations_max passes) with an
+  ///   interface residual r above coupling.step_residual_target r* caps the next step at
+  ///   dt max(1/2, r*/r) (the residual taken as first order in dt), which then grows back by
+  ///   time_step.retry_growth_factor per step; so the step shrinks before the residual reaches
+  ///   coupling.rejection_residual and the step has to be retried;
+  /// - the interface acceleration: dt <= c_s sqrt(l0 / |a_s|max) with c_s =
+  ///   time_step.interface_acceleration_factor (default off) and |a_s|max = max |v_s^{n+1} - v_s^n| / dt
+  ///   of the solid particles over the last step (the solid's response inside one fluid step).
   [[nodiscard]] Real stable_dt(const TimeStepSpec& limits) const override;
   void advance(Real dt, StepContext<Dim>& ctx) override;
   /// The sub-iterations ran to coupling.sub_iterations_max passes and the accepted residual is still
@@ -104,6 +110,11 @@ class CouplingRunModel final : public RunModel<Dim> {
   Vec<Dim> momentum_initial_ = Vec<Dim>::Zero();
   Real l0_;
   Real rejection_residual_;
+  Real step_residual_target_;    ///< coupling.step_residual_target (0: no residual cap)
+  Real cap_growth_;              ///< time_step.retry_growth_factor
+  Real max_dt_s_;                ///< time_step.max_dt_s: a cap above it is dropped
+  Real residual_cap_s_ = std::numeric_limits<Real>::infinity();  ///< the residual cap [s] (history while finite)
+  std::int64_t residual_capped_steps_ = 0;  ///< accepted steps whose dt the residual cap set (history once > 0)
   int last_passes_ = 1;          ///< passes of the last step
   Real last_residual_ = 0;       ///< interface residual of its accepted pass
   Real last_max_solid_acceleration_ = 0;  ///< max |v_s^{n+1} - v_s^n| / dt of the last step [m/s^2] (history)
@@ -142,6 +153,10 @@ class StepRetryModel final : public RunModel<Dim> {
   Real smallest_dt_s_ = std::numeric_limits<Real>::infinity();  ///< smallest accepted dt of a retried step
   JsonValue log_ = JsonValue::array();
   std::size_t logged_ = 0;
+  /// The log as text, one line per entry (time, step, dt tried, cause, dt retried, reason;
+  /// tab-separated, numbers to 17 digits): what the checkpoints carry, so that a restarted run's
+  /// summary.json holds the whole log.
+  std::string log_text_;
 };
 
 /// The probes' running sums (impulse): integrated after every step, carried by checkpoints.

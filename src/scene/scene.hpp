@@ -203,6 +203,11 @@ struct CouplingSpec : CouplingParams {
   /// residual is still above this is rejected and retried with a smaller step (time_step.max_retries;
   /// docs/reliability.md). 1: the velocity error is as large as the velocity scale of the residual.
   Real rejection_residual = 1.0;
+  /// The coupling's own step limit (docs/coupling.md §9): a step that ends unconverged
+  /// (sub_iterations_max passes) with an interface residual r above this target r* caps the next
+  /// step at dt max(1/2, r*/r), before the residual reaches rejection_residual; the cap then grows
+  /// back by time_step.retry_growth_factor per step. 0: off.
+  Real step_residual_target = 0.7;
   friend bool operator==(const CouplingSpec&, const CouplingSpec&) = default;
 };
 

@@ -489,7 +489,17 @@ Scene Parser::build(const toml::table& root) {
     }
   }
   if (const auto* t = root.get_as<toml::table>("solid")) apply_table(*t, schema_.solid, scene.solid, "solid.");
-  if (const auto* t = root.get_as<toml::table>("coupling")) apply_table(*t, schema_.coupling, scene.coupling, "coupling.");
+  if (const auto* t = root.get_as<toml::table>("coupling")) {
+    apply_table(*t, schema_.coupling, scene.coupling, "coupling.");
+    if (scene.coupling.step_residual_target >= scene.coupling.rejection_residual) {
+      const std::string e = "a number in [0, coupling.rejection_residual = " + std::to_string(scene.coupling.rejection_residual) +
+                            ") (0: off)";
+      const auto* n = t->get("step_residual_target");
+      fail_at(locate(n ? n->source() : t->source(), "coupling.step_residual_target", "coupling"),
+              "coupling.step_residual_target",
+              "the coupling's step limit must act before a step is rejected: expected " + e, e);
+    }
+  }
   if (const auto* t = root.get_as<toml::table>("output")) apply_table(*t, schema_.output, scene.output, "output.");
   if (const auto* t = root.get_as<toml::table>("health")) apply_table(*t, schema_.health, scene.health, "health.");
 

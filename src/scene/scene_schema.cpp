@@ -256,6 +256,10 @@ TableSchema<CouplingSpec> coupling_keys() {
                         "A step whose sub-iterations end unconverged (sub_iterations_max passes) with an interface residual "
                         "above this is rejected and retried with a smaller step (time_step.max_retries); with "
                         "sub_iterations_max = 1 no step is rejected."),
+              number<S>("step_residual_target", &S::step_residual_target, "", bounds::ge(0),
+                        "The coupling's step limit: a step that ends unconverged with an interface residual r above "
+                        "this target r* caps the next step at dt max(1/2, r*/r), so that the residual stays below "
+                        "rejection_residual; the cap grows back by time_step.retry_growth_factor per step. 0: off."),
           }};
 }
 

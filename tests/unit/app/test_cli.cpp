@@ -321,6 +321,34 @@ double json_number_after(const std::string& text, const std::string& key, std::s
 
 }  // namespace
 
+// The coupling's residual cap (docs/coupling.md §9) on the light plate under still water
+// (tests/stability/plate_floor.toml, 0.02 s): with the default target, steps that end unconverged
+// above it cap the next step (summary.json coupling.residual_capped_steps > 0) and steps are still
+// retried in this window; with the target 0 (off) no step is capped; a target at or above
+// coupling.rejection_residual is bad input (exit 2), since the cap would act only after a rejection.
+TEST(Cli, TheCouplingsResidualCapShrinksTheStepBeforeARejection) {
+  const fs::path dir = fresh_dir("residual_cap");
+  const std::string scene = std::string(MPSFSI_SOURCE_DIR) + "/tests/stability/plate_floor.toml";
+  const std::string common = " --quiet --threads 1 --set simulation.end_time_s=0.02 --set output.vtk=false";
+  const Result on = run_cli("run " + scene + common + " --out " + (dir / "on").string());
+  ASSERT_EQ(on.code, 0) << on.output;
+  const std::string s = read_file(dir / "on" / "summary.json");
+  const auto coupling = s.find("\"coupling\": {");
+  ASSERT_NE(coupling, std::string::npos) << s;
+  EXPECT_GT(json_number_after(s, "step_residual_target", coupling), 0);
+  EXPECT_GT(json_number_after(s, "residual_capped_steps", coupling), 0);
+  EXPECT_GT(json_number_after(s, "retries", s.find("\"time_step_retries\"")), 0);
+  const Result off = run_cli("run " + scene + common + " --set coupling.step_residual_target=0 --out " +
+                             (dir / "off").string());
+  ASSERT_EQ(off.code, 0) << off.output;
+  const std::string t = read_file(dir / "off" / "summary.json");
+  EXPECT_EQ(json_number_after(t, "residual_capped_steps", t.find("\"coupling\": {")), 0);
+  const Result bad = run_cli("check " + scene + " --set coupling.step_residual_target=1.5");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("coupling.step_residual_target"), std::string::npos) << bad.output;
+  fs::remove_all(dir);
+}
+
 // A step that fails a health check is redone from the last good state with half the step, and the
 // run finishes: the dam break (l0 = 8 mm, the step cap raised to 5 ms so that the flow's speed sets
 // the step from about 0.01 s on) with the Courant check set below the adaptive step's own Courant

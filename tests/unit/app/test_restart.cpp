@@ -230,6 +230,17 @@ TEST(Restart, CoupledRunWithSubIterationsIsBitForBit) {
                                 "--set output.checkpoint_interval_s=0.02 --set output.interval_s=0.02");
 }
 
+// The light plate under still water (tests/stability/plate_floor.toml): steps are retried and the
+// coupling's residual cap holds while the checkpoint is written (docs/coupling.md §9); both caps, the
+// retry log and the capped-step count continue from it.
+TEST(Restart, CoupledRunWithRetriesAndTheResidualCapIsBitForBit) {
+  // That the cap holds and steps are retried in this window is asserted by
+  // Cli.TheCouplingsResidualCapShrinksTheStepBeforeARejection on the same scene and window.
+  expect_restart_is_bit_for_bit("coupled_retries", kSource + "/tests/stability/plate_floor.toml",
+                                "--set simulation.end_time_s=0.02 --set output.checkpoint_interval_s=0.01 "
+                                "--set output.interval_s=0.005 --set output.vtk=true");
+}
+
 namespace {
 
 herr_t collect_name(hid_t /*loc*/, const char* name, const H5A_info_t* /*info*/, void* names) {
