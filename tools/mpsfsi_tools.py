@@ -247,6 +247,10 @@ def convergence_line(h, v, unit, spec=".4f", scale=1.0):
     fit = richardson_three(h, v)
     vals = " / ".join(format(scale * x, spec) for x in v)
     if fit is None:
+        d12, d23 = v[-3] - v[-2], v[-2] - v[-1]
+        if d12 * d23 > 0:  # monotone, but no v0 + C h^p with 0.05 <= p <= 12 fits the three
+            return None, (f"{vals} {unit}: monotone, but the change does not shrink with l0 as any order "
+                          "0.05-12 would (no order measured)")
         return None, f"{vals} {unit}: not monotone in l0, no order measured"
     v0, order, u = fit
     lo, hi = ASYMPTOTIC_ORDER_RANGE

@@ -123,6 +123,7 @@ def run_case(case, model, res, args, root, existing):
             "particles": number(r, case["particles"]), "steps": number(r, case["steps"]),
             "wall": number(r, case["wall"]),
             "error": None if err is None else abs(err) * case.get("error_scale", 1.0),
+            "signed": None if err is None else err * case.get("error_scale", 1.0),
             "error_name": case.get("error_name", case["error"])}
 
 
@@ -138,7 +139,27 @@ def markdown(results, study_file):
             lines.append(f"| {r['model']} | {f(r['l0'], '.4g')} | {f(r['particles'], '.0f')} | {f(r['steps'], '.0f')} | "
                          f"{f(r['wall'], '.1f')} | {f(r['error'], '.3g')} |")
         lines.append("")
+        conv = convergence(rows)
+        if conv:
+            lines += ["Convergence of the signed error with l0 (three finest runs, tools/mpsfsi_tools.py "
+                      "`convergence_line`):", ""] + [f"- {c}" for c in conv] + [""]
     return "\n".join(lines)
+
+
+def convergence(rows):
+    """Per model with three or more resolutions: the signed error coarse to fine, the order measured
+    from the three finest (richardson_three: v = v0 + C l0^p fitted through them) and the extrapolated
+    error +- Roache's GCI. A positive-only metric (an RMS) extrapolates to the error the model keeps as
+    l0 -> 0 (against an experiment: the model's own limit)."""
+    out = []
+    for model in dict.fromkeys(r["model"] for r in rows):
+        pts = sorted(((r["l0"], r["signed"]) for r in rows
+                      if r["model"] == model and r["l0"] is not None and r["signed"] is not None), reverse=True)
+        if len(pts) < 3:
+            continue
+        _, text = mt.convergence_line([p[0] for p in pts], [p[1] for p in pts], "", spec=".3g")
+        out.append(f"{model}: {text.replace(' :', ':')}")
+    return out
 
 
 def plot(results, root):
@@ -184,7 +205,15 @@ def main():
     ap.add_argument("--update-docs", action="store_true", help="replace the study's section of docs/validation.md")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--binary", default=mt.DEFAULT_BINARY)
+    ap.add_argument("--case", action="append", default=[],
+                    help="run only the cases whose name contains this text (repeatable); a partial run "
+                         "writes no docs")
+    ap.add_argument("--model", action="append", default=[], help="only the models whose name contains this text")
+    ap.add_argument("--res", type=float, action="append", default=[], help="only these resolutions")
     args = ap.parse_args()
+    partial = bool(args.case or args.model or args.res)
+    if partial and args.update_docs:
+        mt.fail("--update-docs needs the whole study (no --case / --model / --res)")
     with open(args.study, "rb") as f:
         spec = tomllib.load(f)
     name = spec.get("study", {}).get("name", mt.slug(os.path.splitext(os.path.basename(args.study))[0]))
@@ -192,13 +221,22 @@ def main():
     os.makedirs(root, exist_ok=True)
     results, failed = [], 0
     for case in spec.get("case", []):
+        if args.case and not any(c in case["name"] for c in args.case):
+            continue
         for model in case.get("model", [{"name": "default", "set": []}]):
+            if args.model and not any(m in model["name"] for m in args.model):
+                continue
             for res in model.get("resolutions", case["resolutions"]):
+                if args.res and not any(abs(res - x) <= 1e-6 * abs(x) for x in args.res):
+                    continue
                 r = run_case(case, model, res, args, root, args.existing or model.get("reuse", case.get("reuse", False)))
                 if r is None or r["error"] is None:
                     failed += 1
                     continue
                 results.append(r)
+    if partial:
+        print(markdown(results, os.path.relpath(args.study, mt.ROOT)))
+        return 1 if failed else 0
     with open(os.path.join(root, "study.csv"), "w") as f:
         keys = ["case", "model", "res", "l0", "particles", "steps", "wall", "error", "error_name"]
         f.write(",".join(keys) + "\n")

@@ -25,7 +25,7 @@ limit, not a validation value).
   pA_rms    RMS of (filtered p_A - reference) over --rms-window (default 0.1-2.2, clipped to the
             reference curve, 0.23-2.10 for the analytic curve), divided by 8 MPa. Reference:
             analytic curve (aluminium), 8.02 MPa (others).
-  pC_peak   largest filtered p_C and its time. Reference: aluminium -> analytic 29.2 MPa at
+  pC_peak   largest filtered p_C over 0-2.2 ms (the window the other metrics end at) and its time. Reference: aluminium -> analytic 29.2 MPa at
             1.94 ms (max of pressure_C_analytical.csv); others -> similarity solution
             (1/2) rho V^2 Cp_max = 35.0 MPa at the time the modified-Wagner peak passes x = 0.45 m
             (1.69 ms; Wagner's c(t) reaches 0.45 m at 1.68 ms).
@@ -144,9 +144,10 @@ def reference(name):
 
 
 def passage_arrival(ts, ps):
-    """The first time the signal reaches half its maximum: the arrival of the spray root."""
+    """The first time the signal reaches half its maximum (interpolated between samples): the
+    arrival of the spray root."""
     top = max(ps)
-    return next((x for x, y in zip(ts, ps) if y >= 0.5 * top), None) if top > 0 else None
+    return mt.first_crossing(ts, ps, 0.5 * top) if top > 0 else None
 
 
 def passage_mean(ts, ps, width_s):
@@ -250,8 +251,10 @@ def analyse(material, probes, summary, args, refs):
     m["rms_window"] = w
 
     # p_C peak
-    pk = mt.window_max(t, filt["p_C"], 0.0, t[-1])
-    raw = mt.window_max(t, probes["p_C"], 0.0, t[-1])
+    # over the analysis window that every metric shares (to w_B's 2.2 ms): the root's passage; a later
+    # spike (the pressure noise on the panel, docs/coupling.md §4a) is not the root's peak
+    pk = mt.window_max(t, filt["p_C"], 0.0, min(t[-1], T_WB_S))
+    raw = mt.window_max(t, probes["p_C"], 0.0, min(t[-1], T_WB_S))
     m["pC_peak"], m["pC_t"] = (pk[1], pk[0]) if pk else (None, None)
     m["pC_raw"] = raw[1] if raw else None
     if hydroelastic:
@@ -270,7 +273,7 @@ def analyse(material, probes, summary, args, refs):
     m["pC_mean"] = m["pC_mean_ref"] = m["pC_arrival"] = None
     if hydroelastic and refs["pC"] and m["pC_peak"] is not None:
         width = 1e-3 * args.pc_window_ms
-        ta = passage_arrival(t, filt["p_C"])
+        ta = mt.first_crossing(t, filt["p_C"], 0.5 * m["pC_peak"])  # half the root's peak (the window above)
         if ta is not None and ta + width <= t[-1]:
             m["pC_arrival"] = ta
             m["pC_mean"] = mt.window_mean(t, probes["p_C"], ta, ta + width)
@@ -399,6 +402,20 @@ def print_pc_convergence(rows, refs, args):
             scale, unit = (1e3, "ms") if key == "pC_arrival" else (1e-6, "MPa")
             _, text = mt.convergence_line([r["l0"] for r in ok], [r[key] for r in ok], unit, ".3f", scale)
             print(f"convergence of the p_C {name} ({text})")
+
+
+def print_convergence(material, rows):
+    """The order measured from the three finest runs of this material (mt.convergence_line) for its
+    main metrics: keel, force coefficient (rigid), w_B(2.2 ms) (elastic), the p_C peak."""
+    keys = [("keel", "keel pressure", 1e-6, "MPa")]
+    keys += [("Cf", "force coefficient F/(rho V^3 t)", 1.0, "")] if material == "rigid" else \
+            [("wB", "w_B(2.2 ms)", 1e3, "mm")]
+    keys += [("pC_peak", "p_C peak", 1e-6, "MPa")]
+    for key, name, scale, unit in keys:
+        ok = sorted((r for r in rows if r.get(key) is not None), key=lambda r: -r["l0"])
+        if len(ok) >= 3:
+            _, text = mt.convergence_line([r["l0"] for r in ok], [r[key] for r in ok], unit, ".3f", scale)
+            print(f"convergence of the {material} {name} ({text})")
 
 
 def table(material, rows):
@@ -693,6 +710,9 @@ def main():
     ap.add_argument("--material", nargs="+", default=["all"], choices=MATERIALS + ["all"])
     ap.add_argument("--l0", type=float, nargs="+", default=[0.01, 0.04 / 6, 0.005],
                     help="particle spacings [m]; the panel thickness 0.04 m must be a whole number of them")
+    ap.add_argument("--optional-l0", type=float, nargs="+", default=[],
+                    help="spacings [m] analysed only where a run of them is already in OUT (never run; a missing "
+                         "one is not a failure): e.g. the aluminium wedge's 3.33 mm run")
     ap.add_argument("--out", default=os.path.join(mt.ROOT, "out", "validation", "wedge"))
     ap.add_argument("--existing", action="store_true", help="do not run; analyse OUT/<material>/l0_<mm>mm")
     ap.add_argument("--binary", default=mt.DEFAULT_BINARY)
@@ -713,7 +733,8 @@ def main():
     args = ap.parse_args()
     checks = parse_checks(args.check)
     materials = MATERIALS if "all" in args.material else [m for m in MATERIALS if m in args.material]
-    l0s = sorted(set(args.l0), reverse=True)  # coarse -> fine
+    l0s = sorted(set(args.l0) | set(args.optional_l0), reverse=True)  # coarse -> fine
+    optional = set(args.optional_l0) - set(args.l0)
     refs = load_references()
     os.makedirs(args.out, exist_ok=True)
     args._ran_rigid_base = None
@@ -721,7 +742,14 @@ def main():
     failed, results = [], []
     for mat in materials:
         for l0 in l0s:
-            got = run_or_load(mat, l0, args, args.out)
+            if l0 in optional:
+                if not os.path.isfile(os.path.join(l0_dir(args.out, mat, l0), "summary.json")):
+                    continue
+                saved, args.existing = args.existing, True
+                got = run_or_load(mat, l0, args, args.out)
+                args.existing = saved
+            else:
+                got = run_or_load(mat, l0, args, args.out)
             if got is None:
                 failed.append(f"{mat} l0 = {1e3 * l0:g} mm")
                 continue
@@ -764,6 +792,7 @@ def main():
               f"{fmt(r['rms_window'] and ms(r['rms_window'][0]), '.2f')}-{fmt(r['rms_window'] and ms(r['rms_window'][1]), '.2f')} ms; "
               f"p_C reference {r['pC_ref'] / 1e6:.1f} MPa @ {1e3 * r['pC_ref_t']:.3f} ms; raw p_C max (finest) "
               f"{fmt(r['pC_raw'] and r['pC_raw'] / 1e6, '.1f')} MPa; simulated to {1e3 * r['t_end']:.2f} ms")
+        print_convergence(mat, rows)
         if mat == "aluminium" and any(x.get("pC_mean_ref") is not None for x in rows):
             print_pc_convergence(rows, refs, args)
         if not args.no_plot:

@@ -161,6 +161,18 @@ def pct(x, spec="+.1f"):
     return f(None if x is None else 100 * x, spec)
 
 
+def wedge_convergence(rs, keys):
+    """The order measured from the three finest wedge runs (mt.convergence_line) for each
+    (csv key, name, scale, unit, format)."""
+    parts = []
+    for key, name, scale, unit, spec in keys:
+        ok = [r for r in rs if num(r.get(key)) is not None]
+        if len(ok) >= 3:
+            _, text = mt.convergence_line([num(r["l0"]) for r in ok], [num(r[key]) for r in ok], unit, spec, scale)
+            parts.append(f"{name} {text}")
+    return ("; convergence (three finest): " + "; ".join(parts)) if parts else ""
+
+
 def wedge(material):
     def cells(out, rows):
         rs = wedge_rows(material)
@@ -177,13 +189,19 @@ def wedge(material):
             cf_mod = [num(r["Cf"]) / mod - 1 for r in rs]
             return dict(common, error=f"{keel} against Wagner's keel pressure; F/(ρV³t) {joined(rs, 'Cf', '.1f')} against "
                                       f"Wagner 249 ({' / '.join(pct(num(r['Cf_err'])) for r in rs)} %) and the modified Wagner "
-                                      f"{mod:.1f} ({' / '.join(pct(c) for c in cf_mod)} %); {pc} (similarity solution)",
+                                      f"{mod:.1f} ({' / '.join(pct(c) for c in cf_mod)} %); {pc} (similarity solution)"
+                                      + wedge_convergence(rs, [("keel", "keel", 1e-6, "MPa", ".2f"),
+                                                               ("Cf", "F/(ρV³t)", 1.0, "", ".1f"),
+                                                               ("pC_peak", "p_C peak", 1e-6, "MPa", ".1f")]),
                         target="keel pressure and force (modified Wagner) within 10 %",
                         met=all(abs(num(r["keel_err"])) <= 0.1 for r in rs) and all(abs(c) <= 0.1 for c in cf_mod))
         wb = f"w_B(2.2 ms) {joined(rs, 'wB', '.2f', 1e3)} mm"
         if material == "aluminium":
             return dict(common, error=f"{wb} against 11.1 mm (analytic; {' / '.join(pct(num(r['wB_err'])) for r in rs)} %) and "
-                                      f"9.4–10.6 mm (SPH–FEM); {keel} against the semi-analytical curve; {pc} (analytic)",
+                                      f"9.4–10.6 mm (SPH–FEM); {keel} against the semi-analytical curve; {pc} (analytic)"
+                                      + wedge_convergence(rs, [("wB", "w_B", 1e3, "mm", ".2f"),
+                                                               ("pC_peak", "p_C peak", 1e-6, "MPa", ".1f"),
+                                                               ("pC_mean", "p_C passage mean", 1e-6, "MPa", ".1f")]),
                         target="w_B within 15 % of the analytic 11.1 mm (the published spread 9.4–10.6 mm) at the finest l0",
                         met=abs(num(rs[-1]["wB"]) / 11.1e-3 - 1) <= 0.15)
         ratio = " / ".join(f(num(r["wB_ratio_al"]), ".2f") for r in rs)
@@ -196,7 +214,9 @@ def wedge(material):
                                   f"rigid modified-Wagner pressure with added mass (tools/wedge_beam.py; aluminium "
                                   f"{f(None if al_beam is None else 1e3 * al_beam, '.2f')} mm against the analytic 11.1) "
                                   f"({' / '.join(pct(e) for e in err)} %); {ratio} of our aluminium "
-                                  f"at the same l0; {keel}; {extra}",
+                                  f"at the same l0; {keel}; {extra}"
+                                  + wedge_convergence(rs, [("wB", "w_B", 1e3, "mm", ".2f"),
+                                                           ("pC_peak", "p_C peak", 1e-6, "MPa", ".1f")]),
                     target="w_B within 20 % of the beam estimate at the finest l0 (15 % published aluminium spread + 5 % "
                            "beam-model error on aluminium)",
                     met=err[-1] is not None and abs(err[-1]) <= 0.2)
@@ -257,11 +277,11 @@ CASES = [
     ("clamped_plate", "clamped–clamped plate, uniform load (L/h = 40, plane strain)", "validate_clamped_plate.py", [],
      static_plate("clamped_plate", "mid-span deflection", "the shear-corrected value"), None),
     ("wedge_rigid", "rigid wedge, 10°, 30 m/s, 0–2.5 ms (Wagner; Zhao & Faltinsen)", "validate_wedge.py",
-     ["--material", "all"], wedge("rigid"), "wedge"),
+     ["--material", "all", "--optional-l0", "0.00333333"], wedge("rigid"), "wedge"),
     ("wedge_aluminium", "aluminium wedge, 10°, 30 m/s (Scolan; Oger 2010; Khayyer 2018)", "validate_wedge.py",
-     ["--material", "all"], wedge("aluminium"), "wedge"),
-    ("wedge_steel", "mild-steel wedge", "validate_wedge.py", ["--material", "all"], wedge("steel"), "wedge"),
-    ("wedge_tin", "tin wedge", "validate_wedge.py", ["--material", "all"], wedge("tin"), "wedge"),
+     ["--material", "all", "--optional-l0", "0.00333333"], wedge("aluminium"), "wedge"),
+    ("wedge_steel", "mild-steel wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("steel"), "wedge"),
+    ("wedge_tin", "tin wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("tin"), "wedge"),
     ("gate", "elastic gate (Antoci et al. 2007), 0.4 s", "validate_gate.py", ["--l0", "0.0025", "0.00166667", "0.00125"], gate, "gate"),
 ]
 
@@ -381,6 +401,25 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   code: the experiments include the gate-opening time and bottom friction that the 2D inviscid
   model leaves out. The target (within the experimental spread) is therefore not met; the CTest
   reports it and asserts the RMS against KO's MPS (≤ 0.08 in Z, 2 % of its front at T = 2.94).
+- Convergence (issue 16 §2; three resolutions or more per case, the order measured from the three
+  finest by `mt.richardson_three`, the extrapolated value ± Roache's GCI; the fluid cases for both
+  models are in the study section below, the solid and coupled cases in their rows). Converging, with
+  a measured order: the solid cases (orders 1.7–2.0), the dam-break front against Koshizuka & Oka's
+  MPS curve (projection order 2.4, extrapolated RMS 0.022; weakly compressible 2.9, 0.057), the
+  Lobovsky impact time at S3 (projection order 1.9, extrapolated 0.006 ± 0.038 in T), the wedge
+  deflections (aluminium w_B order 3.0 over 10 / 6.67 / 5 mm, 10.24 ± 0.17 mm, the 3.33 mm run 0.8 %
+  from the 5 mm one; tin order 2.4; steel 4.2, outside the asymptotic range) and the rigid wedge force
+  (order 2.2, 229 ± 3, +5 % on the modified Wagner value). At their limit rather than converging:
+  the hydrostatic floor pressure (projection −1.2 / −0.7 / −0.7 % at 40 / 25 / 20 mm: the free-surface
+  wiggles after 1 s; weakly compressible within ±0.15 %, the metric's noise), the keel pressures
+  (within ±1.5 % at every l0), the dam-break front against the experiment (both models go to the
+  0.30 that KO's own MPS curve keeps from it: the 2D inviscid model, not resolution). Not converging,
+  open (issue 16 stays open): the p_C peak and passage mean of the elastic wedges (pressure noise on
+  the panel that grows with refinement, docs/coupling.md §4a; at 3.33 mm a late instability after the
+  metrics' window), the gate's dx_max (±6 % between 2, 3 and 4 layers, both models; the weakly
+  compressible gate fails at 4 layers at t = 0.334 s, a fluid particle under the gate at 1 200 m/s,
+  exit 3 by the energy check), the weakly compressible Lobovsky impact time (0.249 / 0.064 / 0.113) and
+  its wedge force (−9 / −13 % against the modified Wagner value at 10 / 6.67 mm).
 - Hydrostatic tank: defaults GC gradient + dynamic stabilisation (the sweep that chose them is in
   docs/fluid.md §9a). Known limit: small pressure wiggles start at the free surface after about 1 s
   and grow slowly (docs/stability.md §3 runs the tank for 2·10⁵ projection and 10⁶ weakly
@@ -412,9 +451,10 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   bending is about 20 % too compliant (the clamped plate at h/5: +22.6 %), which the stiff steel panel
   shows most. The fluid region is large enough
   that no reflected sound returns within the metrics' window (`tools/validate_wedge.py --material
-  rigid --domain-check` compares with a region 1.5× larger). p_C peaks higher and earlier than the
-  hydroelastic reference: the spray root passes C earlier in our runs than in the reference curves
-  (docs/coupling.md §8). Panels staggered (coupling.sub_iterations_max = 1).
+  rigid --domain-check` compares with a region 1.5× larger). p_C (the peak over 0–2.2 ms, the window
+  of every metric) peaks earlier than the hydroelastic reference: the spray root passes C 0.11–0.17 ms
+  earlier in our runs than in the reference curves (docs/coupling.md §4a, §8); its passage mean (0.25 ms
+  from the arrival) is printed beside the peak. Panels staggered (coupling.sub_iterations_max = 1).
 - Elastic gate (examples/elastic_gate/README.md, docs/coupling.md §7): rubber E = 12 MPa, ν = 0.4,
   plane strain; needs the {{PPE ↔ solid}} sub-iterations (the staggered scheme fails). Like every
   published particle result (Khayyer 2018, Yang 2012, Ng 2020: peaks at 0.115–0.120 s, 0.039–0.043 m)
