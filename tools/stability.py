@@ -377,6 +377,10 @@ def plate_runs(dim):
 
 
 PLATE_RUNS, PLATE_RUNS_3D = plate_runs(2), plate_runs(3)
+# The defaults (the coupling's residual cap and step retry, docs/coupling.md §9), the cap alone, and
+# neither: the loop as before both.
+PLATE_VARIANTS = (("defaults", []), ("residual cap only, no retry", ["time_step.max_retries=0"]),
+                  ("neither (as before)", ["time_step.max_retries=0", "coupling.step_residual_target=0"]))
 
 
 def plate_static_deflection_m(rho_s, plane_strain=True):
@@ -398,7 +402,7 @@ def case_plate_floor(args):
     scene3 = os.path.join(mt.ROOT, "tests", "stability", "plate_floor_3d.toml")
     runs = [(n, s, scene2) for n, s in PLATE_RUNS] + ([] if args.ctest else [(n, s, scene3) for n, s in PLATE_RUNS_3D])
     for name, sets, scene in runs:
-        for variant, extra in (("defaults", []), ("no retry (as before)", ["time_step.max_retries=0"])):
+        for variant, extra in PLATE_VARIANTS:
             if args.ctest and variant != "defaults":
                 continue
             if scene == scene3 and variant != "defaults" and not args.plate_floor_3d_no_retry:
@@ -432,7 +436,8 @@ def plate_floor_markdown(rows):
              "plate clamped under the side walls (4 particle layers, h = 0.04 m, E = 23 MPa, l0 = 10 mm), and the same "
              "tank with a 0.15 m wide column that collapses onto the plate (dam break). Light plate 30 kg/m3: mass ratio "
              "rho_f H / (rho_s h) = 333; heavy 2700 kg/m3: 3.7. Defaults: step rejection and retry on "
-             "(time_step.max_retries = 4); no retry: time_step.max_retries = 0, the loop as before. w: mid-span "
+             "(time_step.max_retries = 4) and the coupling's residual step cap (coupling.step_residual_target = 0.7); "
+             "cap only: time_step.max_retries = 0; neither: also coupling.step_residual_target = 0, the loop as before. w: mid-span "
              "deflection, mean over the second half of the run; static: plate theory (bending + shear) under the "
              "column and the plate's weight. The 2D runs cover 0.5 s (the CTest subset 0.2 s), the 3D runs the time in their "
              "row. 3D: tests/stability/plate_floor_3d.toml, the same tank as a strip 0.05 m "
@@ -800,11 +805,10 @@ findings below from the tool's template, every table and plot from the runs. Its
   the range to use.
 - **Thin plates hold the water.** No fluid particle crossed the 2- or the 3-layer plate; the plate's
   energy follows the work the water did on it to within 5e-7 J/m.
-- **A light plate floor needs the step retry** (§7). A 4-layer plate 333x lighter than the water
-  column over it (30 kg/m³ under 0.4 m of water) stopped at step 77 with the 1 ms default step
-  before; with step rejection and retry (default) it finishes, 157 of 747 steps retried for
-  unconverged sub-iterations. Heavy plates need no retry; the light plate under a dam break finishes
-  either way (46 of 351 steps retried with the defaults). The weakly
+- **A light plate floor needs a limit from the coupling** (§7). A 4-layer plate 333x lighter than the
+  water column over it (30 kg/m³ under 0.4 m of water) stopped at step 77 with the 1 ms default step
+  before. Either the coupling's residual step cap or the step retry alone lets it finish; the
+  defaults have both (docs/coupling.md §9). Heavy plates need neither. The weakly
   compressible figures of §3 are of the model before its free-surface and continuity fixes (docs/fluid.md
   §15), not re-run.
 - **Long runs stay bounded** (§3, §4), **disordered starts converge** (§5). The projection still
