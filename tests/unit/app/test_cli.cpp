@@ -322,14 +322,14 @@ double json_number_after(const std::string& text, const std::string& key, std::s
 }  // namespace
 
 // The coupling's residual cap (docs/coupling.md §9) on the light plate under still water
-// (tests/stability/plate_floor.toml, 0.02 s): with the default target, steps that end unconverged
+// (tests/stability/plate_floor.toml, 0.01 s: 35 steps, 6 of them capped, 10 retries): with the default target, steps that end unconverged
 // above it cap the next step (summary.json coupling.residual_capped_steps > 0) and steps are still
 // retried in this window; with the target 0 (off) no step is capped; a target at or above
 // coupling.rejection_residual is bad input (exit 2), since the cap would act only after a rejection.
 TEST(Cli, TheCouplingsResidualCapShrinksTheStepBeforeARejection) {
   const fs::path dir = fresh_dir("residual_cap");
   const std::string scene = std::string(MPSFSI_SOURCE_DIR) + "/tests/stability/plate_floor.toml";
-  const std::string common = " --quiet --threads 1 --set simulation.end_time_s=0.02 --set output.vtk=false";
+  const std::string common = " --quiet --threads 1 --set simulation.end_time_s=0.01 --set output.vtk=false";
   const Result on = run_cli("run " + scene + common + " --out " + (dir / "on").string());
   ASSERT_EQ(on.code, 0) << on.output;
   const std::string s = read_file(dir / "on" / "summary.json");

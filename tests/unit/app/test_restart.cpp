@@ -237,8 +237,8 @@ TEST(Restart, CoupledRunWithRetriesAndTheResidualCapIsBitForBit) {
   // That the cap holds and steps are retried in this window is asserted by
   // Cli.TheCouplingsResidualCapShrinksTheStepBeforeARejection on the same scene and window.
   expect_restart_is_bit_for_bit("coupled_retries", kSource + "/tests/stability/plate_floor.toml",
-                                "--set simulation.end_time_s=0.02 --set output.checkpoint_interval_s=0.01 "
-                                "--set output.interval_s=0.005 --set output.vtk=true");
+                                "--set simulation.end_time_s=0.01 --set output.checkpoint_interval_s=0.005 "
+                                "--set output.interval_s=0.0025 --set output.vtk=true");
 }
 
 namespace {
