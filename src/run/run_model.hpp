@@ -72,6 +72,15 @@ class HistoryArchive {
   void scalar(const std::string& key, Real& value) { exchange(state_.scalars, key, value); }
   void integer(const std::string& key, std::int64_t& value) { exchange(state_.integers, key, value); }
   void text(const std::string& key, std::string& value) { exchange(state_.texts, key, value); }
+  /// Loading a key that older checkpoints lack (and that is saved only while it matters): its value,
+  /// or `fallback` when the state does not hold it.
+  [[nodiscard]] Real scalar_or(const std::string& key, Real fallback) const { return find_or(state_.scalars, key, fallback); }
+  [[nodiscard]] std::int64_t integer_or(const std::string& key, std::int64_t fallback) const {
+    return find_or(state_.integers, key, fallback);
+  }
+  [[nodiscard]] std::string text_or(const std::string& key, const std::string& fallback) const {
+    return find_or(state_.texts, key, fallback);
+  }
   /// values[k] of particle begin + k of range r, carried by the checkpoint field `field` (registered
   /// by the model when it was built, so that checkpoints and the last good state hold it).
   template <class T>
@@ -85,6 +94,11 @@ class HistoryArchive {
   }
 
  private:
+  template <class T>
+  static T find_or(const std::map<std::string, T>& map, const std::string& key, const T& fallback) {
+    const auto it = map.find(key);
+    return it != map.end() ? it->second : fallback;
+  }
   template <class T>
   void exchange(std::map<std::string, T>& map, const std::string& key, T& value) {
     if (!loading_) {

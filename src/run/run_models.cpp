@@ -239,8 +239,8 @@ CouplingRunModel<Dim>::CouplingRunModel(ParticleSystem<Dim>& particles, FluidRun
                                         const TimeStepSpec& ts)
     : ps_(particles), fluid_(fluid), solid_(solid),
       coupled_(std::make_unique<CoupledStep<Dim>>(particles, fluid.fluid(), solid.solid(), spec)), params_(spec),
-      l0_(l0), rejection_residual_(spec.rejection_residual), step_residual_target_(spec.step_residual_target),
-      cap_growth_(ts.retry_growth_factor), max_dt_s_(ts.max_dt_s) {
+      l0_(l0), cap_growth_(ts.retry_growth_factor),
+      max_dt_s_(ts.max_dt_s > 0 ? ts.max_dt_s : std::numeric_limits<Real>::infinity()) {
   fluid.set_driven();
   solid.set_driven();
   auto& fields = ps_.fields();
@@ -253,13 +253,14 @@ CouplingRunModel<Dim>::CouplingRunModel(ParticleSystem<Dim>& particles, FluidRun
 
 template <int Dim>
 Real CouplingRunModel<Dim>::stable_dt(const TimeStepSpec& ts) const {
-  if (!(last_max_solid_acceleration_ > 0) || !(ts.interface_acceleration_factor > 0)) return residual_cap_s_;
-  return std::min(residual_cap_s_, ts.interface_acceleration_factor * std::sqrt(l0_ / last_max_solid_acceleration_));
+  if (!(last_max_solid_acceleration_ > 0) || !(ts.interface_acceleration_factor > 0)) return residual_cap_.value_s();
+  return std::min(residual_cap_.value_s(),
+                  ts.interface_acceleration_factor * std::sqrt(l0_ / last_max_solid_acceleration_));
 }
 
 template <int Dim>
 void CouplingRunModel<Dim>::advance(Real dt, StepContext<Dim>& ctx) {
-  if (std::isfinite(residual_cap_s_) && dt >= residual_cap_s_ * (1 - 1e-12)) ++residual_capped_steps_;
+  if (residual_cap_.holds() && dt >= residual_cap_.value_s() * (1 - 1e-12)) ++residual_capped_steps_;
   const Range sr = ps_.range(Kind::Solid);
   const auto v = ps_[ps_.velocity];
   v_start_.assign(v.begin() + sr.begin, v.begin() + sr.end);
@@ -286,24 +287,23 @@ void CouplingRunModel<Dim>::advance(Real dt, StepContext<Dim>& ctx) {
   last_residual_ = st.interface_residual;
   // The residual cap (docs/coupling.md §9). A rejected try sets it too; the retried step that is
   // accepted then sets it again from its own residual.
+  const Real target = params_.step_residual_target;
   const bool unconverged = params_.sub_iterations_max > 1 && st.passes >= params_.sub_iterations_max;
-  if (step_residual_target_ > 0 && unconverged && st.interface_residual > step_residual_target_) {
-    residual_cap_s_ = dt * std::max(Real(0.5), step_residual_target_ / st.interface_residual);
-  } else if (std::isfinite(residual_cap_s_)) {
-    residual_cap_s_ *= cap_growth_;
-    if (max_dt_s_ > 0 && residual_cap_s_ >= max_dt_s_) residual_cap_s_ = std::numeric_limits<Real>::infinity();
-  }
+  if (target > 0 && unconverged && st.interface_residual > target)
+    residual_cap_.set(dt * std::max(Real(0.5), target / st.interface_residual));
+  else
+    residual_cap_.grow(cap_growth_, max_dt_s_);
 }
 
 template <int Dim>
 std::string CouplingRunModel<Dim>::step_rejection(Real dt) const {
   if (params_.sub_iterations_max <= 1 || last_passes_ < params_.sub_iterations_max ||
-      !(last_residual_ > rejection_residual_))
+      !(last_residual_ > params_.rejection_residual))
     return {};
   std::ostringstream m;
   m << "coupling sub-iterations did not converge in the step of dt = " << dt << " s: interface residual "
     << std::setprecision(4) << last_residual_ << " after " << last_passes_
-    << " passes (coupling.sub_iterations_max); limit: residual <= " << rejection_residual_
+    << " passes (coupling.sub_iterations_max); limit: residual <= " << params_.rejection_residual
     << " (coupling.rejection_residual)";
   return m.str();
 }
@@ -316,24 +316,17 @@ void CouplingRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   if (!a.loading() && h.previous_force.empty()) h.previous_force.assign(h.average_velocity.size(), Vec<Dim>::Zero());
   // The interface acceleration of the last step (the coupling's step limit): only in checkpoints
   // written since it exists; an older checkpoint continues without it for its first step.
-  static const std::string accel_key = "coupling_last_max_solid_acceleration_m_s2";
-  // The residual cap: only while it holds, so that the checkpoints of a run it never capped are
-  // those of before.
-  static const std::string cap_key = "coupling_residual_cap_s", capped_key = "coupling_residual_capped_steps";
+  // The residual cap and the count of steps it set: only once it has acted, so that the checkpoints
+  // of a run it never capped are those of before.
+  static const std::string accel_key = "coupling_last_max_solid_acceleration_m_s2",
+                           capped_key = "coupling_residual_capped_steps";
+  residual_cap_.exchange(a, "coupling_residual_cap_s");
   if (a.loading()) {
-    const auto it = a.state().scalars.find(accel_key);
-    last_max_solid_acceleration_ = it != a.state().scalars.end() ? it->second : 0.0;
-    const auto cap = a.state().scalars.find(cap_key);
-    residual_cap_s_ = cap != a.state().scalars.end() ? cap->second : std::numeric_limits<Real>::infinity();
-    const auto capped = a.state().scalars.find(capped_key);
-    residual_capped_steps_ = capped != a.state().scalars.end() ? static_cast<std::int64_t>(capped->second) : 0;
+    last_max_solid_acceleration_ = a.scalar_or(accel_key, 0.0);
+    residual_capped_steps_ = a.integer_or(capped_key, 0);
   } else {
     a.scalar(accel_key, last_max_solid_acceleration_);
-    if (std::isfinite(residual_cap_s_)) a.scalar(cap_key, residual_cap_s_);
-    if (residual_capped_steps_ > 0) {
-      Real capped = static_cast<Real>(residual_capped_steps_);
-      a.scalar(capped_key, capped);
-    }
+    if (residual_capped_steps_ > 0) a.integer(capped_key, residual_capped_steps_);
   }
   a.scalar("coupling_omega", h.omega);
   a.scalar("coupling_interface_work_j", h.interface_work_j);
@@ -361,7 +354,7 @@ std::optional<std::pair<std::string, JsonValue>> CouplingRunModel<Dim>::summary(
   s.set("linear_momentum_final_kg_m_s", json_vector<Dim>(coupled_->total_linear_momentum()));
   s.set("interface_work_J", coupled_->interface_work_j());
   // The coupling's residual step limit (docs/coupling.md §9): its target and the tries it set the step of.
-  s.set("step_residual_target", step_residual_target_);
+  s.set("step_residual_target", params_.step_residual_target);
   s.set("residual_capped_steps", residual_capped_steps_);
   return std::pair{std::string("coupling"), std::move(s)};
 }
@@ -385,22 +378,6 @@ void ProbeRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
 
 // ---- step rejection and retry ---------------------------------------------------------------------
 
-namespace {
-
-JsonValue retry_log_entry(Real time_s, std::int64_t step, Real dt_s, const std::string& cause, const std::string& reason,
-                          Real next_dt_s) {
-  JsonValue e = JsonValue::object();
-  e.set("time_s", time_s);
-  e.set("step", step);
-  e.set("dt_tried_s", dt_s);
-  e.set("cause", cause);
-  e.set("reason", reason);
-  e.set("dt_retried_s", next_dt_s);
-  return e;
-}
-
-}  // namespace
-
 template <int Dim>
 bool StepRetryModel<Dim>::may_retry(int retry, Real dt) const {
   if (ts_.fixed_dt_s > 0 || retry >= ts_.max_retries) return false;  // a fixed step is the user's
@@ -413,14 +390,12 @@ void StepRetryModel<Dim>::record_retry(Real time_s, std::int64_t step, Real dt_s
   ++retries_;
   if (logged_ >= kLogLimit) return;
   ++logged_;
-  const std::string cause = failure ? "health_check" : "coupling_not_converged";
   std::string line_reason = reason;
   std::replace_if(line_reason.begin(), line_reason.end(), [](char ch) { return ch == '\t' || ch == '\n'; }, ' ');
-  log_.push_back(retry_log_entry(time_s, step, dt_s, cause, line_reason, next_dt_s));
   char numbers[160];
   std::snprintf(numbers, sizeof numbers, "%.17g\t%lld\t%.17g\t%.17g\t", time_s, static_cast<long long>(step), dt_s,
                 next_dt_s);
-  log_text_ += numbers + cause + "\t" + line_reason + "\n";
+  log_text_ += numbers + std::string(failure ? "health_check" : "coupling_not_converged") + "\t" + line_reason + "\n";
 }
 
 template <int Dim>
@@ -429,61 +404,33 @@ void StepRetryModel<Dim>::accepted(Real dt_s, int retries, bool unconverged, Rea
   if (retries > 0) {
     ++steps_retried_;
     smallest_dt_s_ = std::min(smallest_dt_s_, dt_s);
-    cap_s_ = dt_s;
+    cap_.set(dt_s);
   }
-  if (!std::isfinite(cap_s_)) return;
-  cap_s_ *= ts_.retry_growth_factor;  // grows back per accepted step ...
-  if (cap_s_ >= models_dt_s) cap_s_ = std::numeric_limits<Real>::infinity();  // ... until the models' limit holds
+  cap_.grow(ts_.retry_growth_factor, models_dt_s);  // grows back per accepted step until the models' limit holds
 }
 
 template <int Dim>
 void StepRetryModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
-  // Only while a cap holds: the checkpoints of a run without retries are those of before.
-  static const std::string key = "time_step_retry_cap_s";
-  // The counts and the log (summary.json time_step_retries): only once a step was retried.
+  cap_.exchange(a, "time_step_retry_cap_s");
+  // The counts and the log (summary.json time_step_retries): only once a step was retried or
+  // accepted unconverged. They record what happened, so the last good state after a rejected try
+  // does not take them back.
   static const std::string counts = "time_step_retry_counts", smallest = "time_step_retry_smallest_dt_s",
                            log = "time_step_retry_log";
+  const std::pair<const char*, std::int64_t*> count_keys[] = {
+      {".retries", &retries_}, {".steps_retried", &steps_retried_}, {".unconverged_accepted", &unconverged_accepted_}};
   if (!a.loading()) {
-    if (std::isfinite(cap_s_)) a.scalar(key, cap_s_);
     if (retries_ == 0 && unconverged_accepted_ == 0) return;
-    for (auto [name, value] : {std::pair{".retries", &retries_}, std::pair{".steps_retried", &steps_retried_},
-                               std::pair{".unconverged_accepted", &unconverged_accepted_}})
-      a.integer(counts + name, *value);
+    for (auto [name, value] : count_keys) a.integer(counts + name, *value);
     if (std::isfinite(smallest_dt_s_)) a.scalar(smallest, smallest_dt_s_);
     a.text(log, log_text_);
     return;
   }
-  const auto it = a.state().scalars.find(key);
-  cap_s_ = it != a.state().scalars.end() ? it->second : std::numeric_limits<Real>::infinity();
-  if (a.rejected_try()) return;  // the tries of this step stay logged and counted
-  const auto& ints = a.state().integers;
-  const auto count = [&](const char* name) {
-    const auto c = ints.find(counts + name);
-    return c != ints.end() ? c->second : std::int64_t{0};
-  };
-  retries_ = count(".retries");
-  steps_retried_ = count(".steps_retried");
-  unconverged_accepted_ = count(".unconverged_accepted");
-  const auto sm = a.state().scalars.find(smallest);
-  smallest_dt_s_ = sm != a.state().scalars.end() ? sm->second : std::numeric_limits<Real>::infinity();
-  const auto text = a.state().texts.find(log);
-  log_text_ = text != a.state().texts.end() ? text->second : std::string();
-  log_ = JsonValue::array();
-  logged_ = 0;
-  std::istringstream lines(log_text_);
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream f(line);
-    std::string time, step, dt, next, cause, reason;
-    std::getline(f, time, '\t');
-    std::getline(f, step, '\t');
-    std::getline(f, dt, '\t');
-    std::getline(f, next, '\t');
-    std::getline(f, cause, '\t');
-    std::getline(f, reason);
-    log_.push_back(retry_log_entry(std::strtod(time.c_str(), nullptr), std::stoll(step), std::strtod(dt.c_str(), nullptr),
-                                   cause, reason, std::strtod(next.c_str(), nullptr)));
-    ++logged_;
-  }
+  if (a.rejected_try()) return;
+  for (auto [name, value] : count_keys) *value = a.integer_or(counts + name, 0);
+  smallest_dt_s_ = a.scalar_or(smallest, std::numeric_limits<Real>::infinity());
+  log_text_ = a.text_or(log, {});
+  logged_ = static_cast<std::size_t>(std::count(log_text_.begin(), log_text_.end(), '\n'));
 }
 
 template <int Dim>
@@ -496,7 +443,23 @@ std::optional<std::pair<std::string, JsonValue>> StepRetryModel<Dim>::summary(co
   s.set("unconverged_accepted", unconverged_accepted_);  // steps accepted unconverged, the retries spent
   s.set("smallest_retried_dt_s", std::isfinite(smallest_dt_s_) ? smallest_dt_s_ : 0.0);
   s.set("log_truncated", retries_ > static_cast<std::int64_t>(logged_));
-  s.set("log", log_);
+  JsonValue entries = JsonValue::array();
+  std::istringstream lines(log_text_);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream f(line);
+    std::string time, step, dt, next, cause, reason;
+    for (std::string* field : {&time, &step, &dt, &next, &cause}) std::getline(f, *field, '\t');
+    std::getline(f, reason);
+    JsonValue e = JsonValue::object();
+    e.set("time_s", std::strtod(time.c_str(), nullptr));
+    e.set("step", static_cast<std::int64_t>(std::stoll(step)));
+    e.set("dt_tried_s", std::strtod(dt.c_str(), nullptr));
+    e.set("cause", cause);
+    e.set("reason", reason);
+    e.set("dt_retried_s", std::strtod(next.c_str(), nullptr));
+    entries.push_back(std::move(e));
+  }
+  s.set("log", entries);
   return std::pair{std::string("time_step_retries"), std::move(s)};
 }
 

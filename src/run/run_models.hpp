@@ -73,6 +73,31 @@ class SolidRunModel final : public RunModel<Dim> {
   Real balance_error_ = 0;
 };
 
+/// A cap on the next step [s] that, once set, grows back by a factor per accepted step and is
+/// dropped once above a limit: the retry cap and the coupling's residual cap. It is in the history
+/// only while it holds, so that the checkpoints of a run it never capped are those of before.
+class GrowingStepCap {
+ public:
+  [[nodiscard]] Real value_s() const { return value_s_; }
+  [[nodiscard]] bool holds() const { return std::isfinite(value_s_); }
+  void set(Real cap_s) { value_s_ = cap_s; }
+  void grow(Real factor, Real drop_at_s) {
+    if (!holds()) return;
+    value_s_ *= factor;
+    if (value_s_ >= drop_at_s) value_s_ = std::numeric_limits<Real>::infinity();
+  }
+  template <int Dim>
+  void exchange(HistoryArchive<Dim>& a, const std::string& key) {
+    if (a.loading())
+      value_s_ = a.scalar_or(key, std::numeric_limits<Real>::infinity());
+    else if (holds())
+      a.scalar(key, value_s_);
+  }
+
+ private:
+  Real value_s_ = std::numeric_limits<Real>::infinity();
+};
+
 template <int Dim>
 class CouplingRunModel final : public RunModel<Dim> {
  public:
@@ -105,15 +130,13 @@ class CouplingRunModel final : public RunModel<Dim> {
   FluidRunModel<Dim>& fluid_;
   SolidRunModel<Dim>& solid_;
   std::unique_ptr<CoupledStep<Dim>> coupled_;
-  CouplingParams params_;
+  CouplingSpec params_;
   FieldHandle<Vec<Dim>> vbar_field_, force_prev_field_;  ///< checkpoint copies of the coupling history
   Vec<Dim> momentum_initial_ = Vec<Dim>::Zero();
   Real l0_;
-  Real rejection_residual_;
-  Real step_residual_target_;    ///< coupling.step_residual_target (0: no residual cap)
   Real cap_growth_;              ///< time_step.retry_growth_factor
   Real max_dt_s_;                ///< time_step.max_dt_s: a cap above it is dropped
-  Real residual_cap_s_ = std::numeric_limits<Real>::infinity();  ///< the residual cap [s] (history while finite)
+  GrowingStepCap residual_cap_;  ///< the residual cap (coupling.step_residual_target)
   std::int64_t residual_capped_steps_ = 0;  ///< accepted steps whose dt the residual cap set (history once > 0)
   int last_passes_ = 1;          ///< passes of the last step
   Real last_residual_ = 0;       ///< interface residual of its accepted pass
@@ -135,7 +158,7 @@ class StepRetryModel final : public RunModel<Dim> {
   [[nodiscard]] bool may_retry(int retry, Real dt) const;
   [[nodiscard]] Real retry_dt(Real dt) const { return ts_.retry_factor * dt; }
   /// The cap on the next step [s] (infinity: none).
-  [[nodiscard]] Real cap_s() const { return cap_s_; }
+  [[nodiscard]] Real cap_s() const { return cap_.value_s(); }
   /// A rejected try: logged (time and step of the try, its dt, why, the dt tried next).
   void record_retry(Real time_s, std::int64_t step, Real dt_s, const std::string& reason, Real next_dt_s, bool failure);
   /// An accepted step of dt after `retries` retries (unconverged: accepted although the coupling
@@ -148,15 +171,14 @@ class StepRetryModel final : public RunModel<Dim> {
  private:
   static constexpr std::size_t kLogLimit = 1000;  ///< log entries kept in summary.json (the counts are exact)
   const TimeStepSpec& ts_;
-  Real cap_s_ = std::numeric_limits<Real>::infinity();
+  GrowingStepCap cap_;
   std::int64_t retries_ = 0, steps_retried_ = 0, unconverged_accepted_ = 0;
   Real smallest_dt_s_ = std::numeric_limits<Real>::infinity();  ///< smallest accepted dt of a retried step
-  JsonValue log_ = JsonValue::array();
-  std::size_t logged_ = 0;
-  /// The log as text, one line per entry (time, step, dt tried, cause, dt retried, reason;
-  /// tab-separated, numbers to 17 digits): what the checkpoints carry, so that a restarted run's
-  /// summary.json holds the whole log.
+  /// The log, one line per logged try (time, step, dt tried, dt retried, cause, reason;
+  /// tab-separated, numbers to 17 digits): the checkpoints carry it, so that a restarted run's
+  /// summary.json holds the whole log; summary() turns it into JSON.
   std::string log_text_;
+  std::size_t logged_ = 0;  ///< lines of log_text_
 };
 
 /// The probes' running sums (impulse): integrated after every step, carried by checkpoints.
