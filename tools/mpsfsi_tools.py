@@ -259,6 +259,16 @@ def convergence_line(h, v, unit, spec=".4f", scale=1.0):
                  + ("" if lo <= order <= hi else f" (order outside {lo}-{hi}: not asymptotic, not trusted)"))
 
 
+def convergence_of(rows, key, unit, spec=".4f", scale=1.0, l0="l0", value=lambda v: v):
+    """convergence_line of rows[key] over rows[l0], for the rows that hold both (value() turns a cell
+    into a number or None: e.g. a CSV string), ordered coarse to fine; None with fewer than three."""
+    pts = sorted(((value(r.get(l0)), value(r.get(key))) for r in rows), key=lambda p: -p[0] if p[0] is not None else 0)
+    pts = [p for p in pts if p[0] is not None and p[1] is not None]
+    if len(pts) < 3:
+        return None
+    return convergence_line([h for h, _ in pts], [v for _, v in pts], unit, spec, scale)[1]
+
+
 # A measured order outside this range means the three runs are not in the asymptotic range of a
 # kernel method whose formal order is 1-2 (docs/solid.md): the extrapolation is then not trusted.
 ASYMPTOTIC_ORDER_RANGE = (0.5, 4.0)

@@ -153,12 +153,9 @@ def convergence(rows):
     l0 -> 0 (against an experiment: the model's own limit)."""
     out = []
     for model in dict.fromkeys(r["model"] for r in rows):
-        pts = sorted(((r["l0"], r["signed"]) for r in rows
-                      if r["model"] == model and r["l0"] is not None and r["signed"] is not None), reverse=True)
-        if len(pts) < 3:
-            continue
-        _, text = mt.convergence_line([p[0] for p in pts], [p[1] for p in pts], "", spec=".3g")
-        out.append(f"{model}: {text.replace(' :', ':')}")
+        text = mt.convergence_of([r for r in rows if r["model"] == model], "signed", "", ".3g")
+        if text:
+            out.append(f"{model}: {text.replace(' :', ':')}")
     return out
 
 

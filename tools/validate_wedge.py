@@ -143,10 +143,10 @@ def reference(name):
     return mt.read_reference(path) if os.path.isfile(path) else None
 
 
-def passage_arrival(ts, ps):
-    """The first time the signal reaches half its maximum (interpolated between samples): the
-    arrival of the spray root."""
-    top = max(ps)
+def passage_arrival(ts, ps, top=None):
+    """The first time the signal reaches half its peak `top` (default: its maximum), interpolated
+    between samples: the arrival of the spray root."""
+    top = max(ps) if top is None else top
     return mt.first_crossing(ts, ps, 0.5 * top) if top > 0 else None
 
 
@@ -273,7 +273,7 @@ def analyse(material, probes, summary, args, refs):
     m["pC_mean"] = m["pC_mean_ref"] = m["pC_arrival"] = None
     if hydroelastic and refs["pC"] and m["pC_peak"] is not None:
         width = 1e-3 * args.pc_window_ms
-        ta = mt.first_crossing(t, filt["p_C"], 0.5 * m["pC_peak"])  # half the root's peak (the window above)
+        ta = passage_arrival(t, filt["p_C"], m["pC_peak"])  # the root's peak: the window above
         if ta is not None and ta + width <= t[-1]:
             m["pC_arrival"] = ta
             m["pC_mean"] = mt.window_mean(t, probes["p_C"], ta, ta + width)
@@ -335,11 +335,16 @@ def analyse(material, probes, summary, args, refs):
     return m
 
 
-def run_or_load(material, l0, args, out_root, extra=()):
-    """(summary, probes, measured wall) of one run, or None with an error printed."""
+def has_run(out_root, material, l0):
+    return os.path.isfile(os.path.join(l0_dir(out_root, material, l0), "summary.json"))
+
+
+def run_or_load(material, l0, args, out_root, extra=(), existing=None):
+    """(summary, probes, measured wall) of one run, or None with an error printed. existing: analyse
+    what is there (default: --existing)."""
     d = l0_dir(out_root, material, l0)
     wall = None
-    if not args.existing:
+    if not (args.existing if existing is None else existing):
         scene = os.path.join(args.scene_dir, f"{material}.toml")
         if not os.path.isfile(scene):
             print(f"error: scene {scene} not found", file=sys.stderr)
@@ -396,11 +401,10 @@ def print_pc_convergence(rows, refs, args):
     for r in rows:
         print(f"pC,{1e3 * r['l0']:.3f},{fmt(r['pC_peak'] and r['pC_peak'] / 1e6, '.2f')},{pct(r['pC_err'])},"
               f"{fmt(ms(r['pC_arrival']), '.3f')},{fmt(r['pC_mean'] and r['pC_mean'] / 1e6, '.2f')},{pct(r['pC_mean_err'])}")
-    ok = [r for r in rows if r.get("pC_mean") is not None]
-    if len(ok) >= 3:
-        for key, name in (("pC_mean", "passage mean"), ("pC_peak", "peak"), ("pC_arrival", "arrival")):
-            scale, unit = (1e3, "ms") if key == "pC_arrival" else (1e-6, "MPa")
-            _, text = mt.convergence_line([r["l0"] for r in ok], [r[key] for r in ok], unit, ".3f", scale)
+    for key, name in (("pC_mean", "passage mean"), ("pC_peak", "peak"), ("pC_arrival", "arrival")):
+        scale, unit = (1e3, "ms") if key == "pC_arrival" else (1e-6, "MPa")
+        text = mt.convergence_of(rows, key, unit, ".3f", scale)
+        if text:
             print(f"convergence of the p_C {name} ({text})")
 
 
@@ -412,9 +416,8 @@ def print_convergence(material, rows):
             [("wB", "w_B(2.2 ms)", 1e3, "mm")]
     keys += [("pC_peak", "p_C peak", 1e-6, "MPa")]
     for key, name, scale, unit in keys:
-        ok = sorted((r for r in rows if r.get(key) is not None), key=lambda r: -r["l0"])
-        if len(ok) >= 3:
-            _, text = mt.convergence_line([r["l0"] for r in ok], [r[key] for r in ok], unit, ".3f", scale)
+        text = mt.convergence_of(rows, key, unit, ".3f", scale)
+        if text:
             print(f"convergence of the {material} {name} ({text})")
 
 
@@ -686,10 +689,9 @@ def domain_check(args, base_l0, refs):
                 "strings that enlarge the fluid region of examples/wedge/rigid.toml")
     base = args._ran_rigid_base or run_or_load("rigid", base_l0, args, args.out)
     # The enlarged run is made when it is not there yet, also with --existing.
-    existing = args.existing
-    args.existing = existing and os.path.isfile(os.path.join(l0_dir(os.path.join(args.out, "rigid_domain"), "rigid", base_l0), "summary.json"))
-    big = run_or_load("rigid", base_l0, args, os.path.join(args.out, "rigid_domain"), DOMAIN_OVERRIDES)
-    args.existing = existing
+    big_out = os.path.join(args.out, "rigid_domain")
+    big = run_or_load("rigid", base_l0, args, big_out, DOMAIN_OVERRIDES,
+                      existing=args.existing and has_run(big_out, "rigid", base_l0))
     if base is None or big is None:
         return None
     a = analyse("rigid", base[1], base[0], args, refs)
@@ -742,14 +744,9 @@ def main():
     failed, results = [], []
     for mat in materials:
         for l0 in l0s:
-            if l0 in optional:
-                if not os.path.isfile(os.path.join(l0_dir(args.out, mat, l0), "summary.json")):
-                    continue
-                saved, args.existing = args.existing, True
-                got = run_or_load(mat, l0, args, args.out)
-                args.existing = saved
-            else:
-                got = run_or_load(mat, l0, args, args.out)
+            if l0 in optional and not has_run(args.out, mat, l0):
+                continue
+            got = run_or_load(mat, l0, args, args.out, existing=True if l0 in optional else None)
             if got is None:
                 failed.append(f"{mat} l0 = {1e3 * l0:g} mm")
                 continue

@@ -164,12 +164,8 @@ def pct(x, spec="+.1f"):
 def wedge_convergence(rs, keys):
     """The order measured from the three finest wedge runs (mt.convergence_line) for each
     (csv key, name, scale, unit, format)."""
-    parts = []
-    for key, name, scale, unit, spec in keys:
-        ok = [r for r in rs if num(r.get(key)) is not None]
-        if len(ok) >= 3:
-            _, text = mt.convergence_line([num(r["l0"]) for r in ok], [num(r[key]) for r in ok], unit, spec, scale)
-            parts.append(f"{name} {text}")
+    parts = [f"{name} {text}" for key, name, scale, unit, spec in keys
+             if (text := mt.convergence_of(rs, key, unit, spec, scale, value=num))]
     return ("; convergence (three finest): " + "; ".join(parts)) if parts else ""
 
 
