@@ -396,6 +396,15 @@ def plate_static_deflection_m(rho_s, plane_strain=True):
     return q * L ** 4 / (384 * D) + q * L ** 2 / (8 * 5 / 6 * G * h)
 
 
+def plate_verdict(variant, light, rec, cols):
+    """The defaults and the residual cap alone must finish with finite probes; with neither, the
+    light plate must stop with exit code 3 (else the scene no longer tests the coupling's limits)."""
+    finished = rec["exit"] == 0 and bool(cols) and all_finite(cols)
+    if variant.startswith("neither"):
+        return rec["exit"] == 3 if light else True
+    return finished
+
+
 def case_plate_floor(args):
     rows = []
     scene2 = os.path.join(mt.ROOT, "tests", "stability", "plate_floor.toml")
@@ -403,8 +412,9 @@ def case_plate_floor(args):
     runs = [(n, s, scene2) for n, s in PLATE_RUNS] + ([] if args.ctest else [(n, s, scene3) for n, s in PLATE_RUNS_3D])
     for name, sets, scene in runs:
         for variant, extra in PLATE_VARIANTS:
-            if args.ctest and variant != "defaults":
-                continue
+            light_still = "light" in name and "still" in name
+            if args.ctest and variant != "defaults" and not light_still:
+                continue  # the CTest: the defaults, and the light plate under still water in all three
             if scene == scene3 and variant != "defaults" and not args.plate_floor_3d_no_retry:
                 continue
             t_end = args.plate_floor_3d_time if scene == scene3 else args.plate_floor_time
@@ -427,7 +437,7 @@ def case_plate_floor(args):
                          "w_mean_mm": -1e3 * sum(late) / len(late) if late else float("nan"),
                          "w_static_mm": 1e3 * plate_static_deflection_m(rho, scene == scene2) if still else float("nan"),
                          "finite": bool(cols) and all_finite(cols),
-                         "ok": variant != "defaults" or (rec["exit"] == 0 and bool(cols) and all_finite(cols))})
+                         "ok": plate_verdict(variant, "light" in name, rec, cols)})
     return rows
 
 
@@ -443,7 +453,8 @@ def plate_floor_markdown(rows):
              "row. 3D: tests/stability/plate_floor_3d.toml, the same tank as a strip 0.05 m "
              "wide (5 particles) between rigid side walls that reach past the plate; the strip bends as a "
              "clamped-clamped beam (static: D = E h^3 / 12, no plane-strain 1 - nu^2). Pass: every run at the defaults "
-             "finishes with finite probes.", "",
+             "finishes with finite probes, as does the residual cap alone; with neither, the light plate must stop "
+             "with exit code 3.", "",
              "| case | run | result | steps | retries (steps retried) | smallest dt [s] | wall [s] | w mean [mm] | "
              "w static [mm] | pass |", "|---|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
