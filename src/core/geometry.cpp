@@ -11,17 +11,6 @@ namespace mpsfsi {
 
 namespace {
 
-/// Lattice indices k with (k + 1/2) l0 in [lo, hi).
-std::pair<long long, long long> lattice_index_range(Real lo, Real hi, Real l0) {
-  // Small tolerance so that faces on exact multiples of l0 behave as intended despite rounding.
-  const Real eps = 1e-9;
-  const auto first = static_cast<long long>(std::ceil(lo / l0 - 0.5 - eps));
-  const auto last = static_cast<long long>(std::ceil(hi / l0 - 0.5 - eps)) - 1;
-  return {first, last};
-}
-
-Real lattice_coordinate(long long k, Real l0) { return (static_cast<Real>(k) + 0.5) * l0; }
-
 void check_spacing(Real l0) {
   if (!(l0 > 0) || !std::isfinite(l0)) throw std::invalid_argument("particle spacing l0 must be > 0");
 }
@@ -220,6 +209,53 @@ BoundaryLayers<Dim> polygon_layers(std::span<const Vec<2>> vertices, Real l0, in
   return out;
 }
 
+Real RoundShape::signed_distance(const Vec<3>& p, int dim) const {
+  if (dim == 2) return std::hypot(p.x() - center.x(), p.y() - center.y()) - radius;
+  const Vec<3> r = p - center;
+  if (type == Type::Sphere) return r.norm() - radius;
+  // Cylinder: the larger of the distances to the mantle and to the end planes (a signed box-like
+  // distance), which is exact everywhere inside.
+  Vec<3> across = r;
+  across[axis] = 0;
+  return std::max(across.norm() - radius, std::abs(r[axis]) - length / 2);
+}
+
+std::pair<Vec<3>, Vec<3>> RoundShape::bounds() const {
+  Vec<3> half = Vec<3>::Constant(radius);
+  if (type == Type::Cylinder) half[axis] = length / 2;
+  return {center - half, center + half};
+}
+
+template <int Dim>
+std::vector<Vec<Dim>> fill_round(const RoundShape& shape, Real l0) {
+  check_spacing(l0);
+  if (!(shape.radius > 0)) throw std::invalid_argument("a cylinder or sphere needs a radius > 0");
+  const auto [lo3, hi3] = shape.bounds();
+  const Vec<Dim> lo = lo3.template head<Dim>(), hi = hi3.template head<Dim>();
+  std::vector<Vec<Dim>> out;
+  for_each_lattice_point<Dim>(lo, hi, l0, [&](const Vec<Dim>& p) {
+    Vec<3> p3 = Vec<3>::Zero();
+    p3.template head<Dim>() = p;
+    if (shape.signed_distance(p3, Dim) < -1e-9 * l0) out.push_back(p);
+  });
+  return out;
+}
+
+template <int Dim>
+BoundaryLayers<Dim> round_layers(const RoundShape& shape, Real l0, int wall_layers) {
+  BoundaryLayers<Dim> out;
+  for (const auto& p : fill_round<Dim>(shape, l0)) {
+    Vec<3> p3 = Vec<3>::Zero();
+    p3.template head<Dim>() = p;
+    (-shape.signed_distance(p3, Dim) <= wall_layers * l0 ? out.wall : out.dummy).push_back(p);
+  }
+  return out;
+}
+
+template std::vector<Vec<2>> fill_round<2>(const RoundShape&, Real);
+template std::vector<Vec<3>> fill_round<3>(const RoundShape&, Real);
+template BoundaryLayers<2> round_layers<2>(const RoundShape&, Real, int);
+template BoundaryLayers<3> round_layers<3>(const RoundShape&, Real, int);
 template std::vector<Vec<2>> fill_box<2>(const Vec<2>&, const Vec<2>&, Real);
 template std::vector<Vec<3>> fill_box<3>(const Vec<3>&, const Vec<3>&, Real);
 template std::vector<Vec<2>> fill_polygon<2>(std::span<const Vec<2>>, Real, Real, Real);

@@ -8,10 +8,24 @@
 
 #include "core/types.hpp"
 
+#include <cmath>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace mpsfsi {
+
+/// Lattice indices k with (k + 1/2) l0 in [lo, hi), as (first, last); empty when last < first.
+inline std::pair<long long, long long> lattice_index_range(Real lo, Real hi, Real l0) {
+  // Small tolerance so that faces on exact multiples of l0 behave as intended despite rounding.
+  const Real eps = 1e-9;
+  const auto first = static_cast<long long>(std::ceil(lo / l0 - 0.5 - eps));
+  const auto last = static_cast<long long>(std::ceil(hi / l0 - 0.5 - eps)) - 1;
+  return {first, last};
+}
+
+/// The lattice coordinate (k + 1/2) l0.
+inline Real lattice_coordinate(long long k, Real l0) { return (static_cast<Real>(k) + 0.5) * l0; }
 
 /// Lattice points inside the box min <= x < max (componentwise).
 template <int Dim>
@@ -55,6 +69,32 @@ BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner
 template <int Dim>
 BoundaryLayers<Dim> polygon_layers(std::span<const Vec<2>> vertices, Real l0, int wall_layers, Real z_min = 0,
                                    Real z_max = 0);
+
+/// A circular cylinder or a sphere. In 2D both are the disk of the radius about the centre's x-y
+/// (a cylinder seen along its axis, z). In 3D a cylinder's axis is parallel to coordinate axis
+/// `axis` (0 x, 1 y, 2 z), centred on `center`, `length` long, with flat ends.
+struct RoundShape {
+  enum class Type { Cylinder, Sphere };
+  Type type = Type::Cylinder;
+  Vec<3> center = Vec<3>::Zero();
+  Real radius = 0;
+  int axis = 2;     ///< 3D cylinder only
+  Real length = 0;  ///< 3D cylinder only
+  /// Negative inside, positive outside. Exact inside; outside a cylinder, next to its rim, it is
+  /// the larger of the distances to the mantle and to the end plane (less than the true distance).
+  [[nodiscard]] Real signed_distance(const Vec<3>& p, int dim) const;
+  /// Axis-aligned bounding box.
+  [[nodiscard]] std::pair<Vec<3>, Vec<3>> bounds() const;
+};
+
+/// Lattice points strictly inside the round shape.
+template <int Dim>
+std::vector<Vec<Dim>> fill_round(const RoundShape& shape, Real l0);
+
+/// A rigid round body: lattice points inside; those within wall_layers*l0 of its surface are wall
+/// particles, the rest dummies.
+template <int Dim>
+BoundaryLayers<Dim> round_layers(const RoundShape& shape, Real l0, int wall_layers);
 
 /// Signed distance from p to a closed polygon outline: negative inside, positive outside.
 Real polygon_signed_distance(std::span<const Vec<2>> vertices, const Vec<2>& p);

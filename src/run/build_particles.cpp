@@ -2,6 +2,7 @@
 #include "run/build_particles.hpp"
 
 #include "core/geometry.hpp"
+#include "core/triangle_mesh.hpp"
 #include "solid/cantilever_mode.hpp"
 
 #include <algorithm>
@@ -18,6 +19,45 @@ std::vector<Vec<2>> outline(const ShapeSpec& s) {
   std::vector<Vec<2>> v;
   for (const Point& p : s.vertices_m) v.emplace_back(p[0], p[1]);
   return v;
+}
+
+RoundShape round_shape(const ShapeSpec& s) {
+  RoundShape r;
+  r.type = s.type == ShapeSpec::Type::Sphere ? RoundShape::Type::Sphere : RoundShape::Type::Cylinder;
+  r.center = Vec<3>(s.center_m[0], s.center_m[1], s.center_m[2]);
+  r.radius = s.radius_m;
+  r.axis = s.axis;
+  r.length = s.length_m;
+  return r;
+}
+
+TriangleMesh mesh(const ShapeSpec& s) {
+  TriangleMesh m;
+  for (const auto& t : s.triangles_m) {
+    std::array<Vec<3>, 3> v;
+    for (std::size_t k = 0; k < 3; ++k) v[k] = Vec<3>(t[k][0], t[k][1], t[k][2]);
+    m.triangles.push_back(v);
+  }
+  return m;
+}
+
+/// Dimension-generic front for the 3D-only mesh fill (the parser allows STL in 3D scenes only).
+template <int Dim>
+std::vector<Vec<Dim>> fill_stl(const ShapeSpec& s, Real l0) {
+  if constexpr (Dim == 3) {
+    return fill_mesh(mesh(s), l0);
+  } else {
+    throw std::invalid_argument("shape \"stl\" needs a 3D scene");
+  }
+}
+
+template <int Dim>
+BoundaryLayers<Dim> stl_layers(const ShapeSpec& s, Real l0) {
+  if constexpr (Dim == 3) {
+    return mesh_layers(mesh(s), l0, s.wall_layers);
+  } else {
+    throw std::invalid_argument("shape \"stl\" needs a 3D scene");
+  }
 }
 
 Kind particle_kind(BodyKind k) {
@@ -67,6 +107,9 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
           layers = polygon_layers<Dim>(v, l0, s.wall_layers, s.min_m[2], s.max_m[2]);
           break;
         }
+        case ShapeSpec::Type::Cylinder:
+        case ShapeSpec::Type::Sphere: layers = round_layers<Dim>(round_shape(s), l0, s.wall_layers); break;
+        case ShapeSpec::Type::Stl: layers = stl_layers<Dim>(s, l0); break;
       }
       particles.add_particles(Kind::Wall, layers.wall, id);
       particles.add_particles(Kind::Dummy, layers.dummy, id);
@@ -83,6 +126,9 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
           pts = fill_wedge<Dim>(Vec<2>(s.keel_m[0], s.keel_m[1]), s.deadrise_deg * std::numbers::pi / 180, s.half_span_m,
                                 s.thickness_m, l0, s.min_m[2], s.max_m[2], body.panels == "right");
           break;
+        case ShapeSpec::Type::Cylinder:
+        case ShapeSpec::Type::Sphere: pts = fill_round<Dim>(round_shape(s), l0); break;
+        case ShapeSpec::Type::Stl: pts = fill_stl<Dim>(s, l0); break;
         case ShapeSpec::Type::Tank:
           throw std::invalid_argument("body '" + body.name + "': shape \"tank\" is only for wall bodies");
       }
@@ -99,7 +145,11 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
     if (particles.size() == before)
       throw std::invalid_argument(scene.file + ":" + std::to_string(body.source_line) + ": body '" + body.name +
                                   "' contains no particle at particle_spacing_m = " + std::to_string(l0) +
-                                  ": expected a region at least one particle spacing wide");
+                                  ": expected a region at least one particle spacing wide" +
+                                  (s.type == ShapeSpec::Type::Stl
+                                       ? " (the surface spans " + std::to_string((to_vec<Dim>(s.max_m) - to_vec<Dim>(s.min_m)).maxCoeff()) +
+                                             " m: are the STL's units right? e.g. units = \"mm\" for a file in millimetres)"
+                                       : std::string()));
     // Initial velocity of fluid and solid bodies.
     if (body.kind != BodyKind::Wall) {
       const Vec<Dim> u = to_vec<Dim>(body.velocity_m_s);

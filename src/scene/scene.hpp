@@ -23,7 +23,7 @@ using Point = std::array<Real, 3>;
 
 /// Geometry of one body. Which fields apply depends on `type`.
 struct ShapeSpec {
-  enum class Type { Box, Polygon, Tank, Wedge };
+  enum class Type { Box, Polygon, Tank, Wedge, Cylinder, Sphere, Stl };
   Type type = Type::Box;
   // Box: particles on the lattice with min <= x < max (componentwise) — the region [min, max].
   Point min_m{};
@@ -44,6 +44,20 @@ struct ShapeSpec {
   Real deadrise_deg = 0;
   Real half_span_m = 0;
   Real thickness_m = 0;
+  // Cylinder (2D: a disk about center_m's x-y; 3D: axis along x, y or z, length_m long, flat ends)
+  // and sphere (3D only): the parser sets min_m/max_m to the bounding box.
+  Point center_m{};
+  Real radius_m = 0;
+  int axis = 2;  ///< 0 x, 1 y, 2 z
+  Real length_m = 0;
+  // STL (3D only): a closed triangulated surface read from file (path relative to the scene file's
+  // folder; the parser stores it absolute), each vertex v mapped to scale v + translate_m [m], scale
+  // the metres per unit of the file (key `units`). The parser reads it into triangles_m (checked
+  // closed and outwards oriented) and sets min_m/max_m to its bounding box.
+  std::string file;
+  Real scale = 1;  ///< metres per unit of the file
+  Point translate_m{};
+  std::vector<std::array<Point, 3>> triangles_m;
 
   friend bool operator==(const ShapeSpec&, const ShapeSpec&) = default;
 };

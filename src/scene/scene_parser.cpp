@@ -6,7 +6,10 @@
 // inside the domain, overlaps, materials, names) -> resolved TOML.
 #include "scene/scene_parser.hpp"
 
+#include "core/geometry.hpp"
+#include "core/triangle_mesh.hpp"
 #include "scene/scene_schema.hpp"
+#include "scene/stl_file.hpp"
 
 #include <toml++/toml.h>
 
@@ -14,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -205,6 +209,8 @@ class Parser {
   Box occupied_box(const BodySpec& b) const;
   Box inner_box(const BodySpec& b) const;
   void check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const;
+  void resolve_round(BodySpec& b, const toml::table& t, const std::string& path) const;
+  void load_stl(BodySpec& b, const toml::table& t, const std::string& path) const;
   const toml::node& node_or_table(const toml::table& t, const std::string& key) const {
     const toml::node* n = t.get(key);
     return n ? *n : static_cast<const toml::node&>(t);
@@ -542,6 +548,9 @@ Scene Parser::build(const toml::table& root) {
         b.shape.min_m[1] = w.keel_m[1];
         b.shape.max_m[1] = w.keel_m[1] + w.half_span_m * std::tan(beta) + w.thickness_m / std::cos(beta);
       }
+      if (b.shape.type == ShapeSpec::Type::Cylinder || b.shape.type == ShapeSpec::Type::Sphere)
+        resolve_round(b, t, "body." + std::to_string(i));
+      if (b.shape.type == ShapeSpec::Type::Stl) load_stl(b, t, "body." + std::to_string(i));
       scene.bodies.push_back(b);
       body_tables_.push_back(&t);
     }
@@ -623,6 +632,67 @@ Scene Parser::build(const toml::table& root) {
 Box Parser::inner_box(const BodySpec& b) const {
   Box box{b.shape.min_m, b.shape.max_m};
   return box;
+}
+
+void Parser::resolve_round(BodySpec& b, const toml::table& t, const std::string& path) const {
+  if (b.shape.type == ShapeSpec::Type::Sphere && dim_ != 3)
+    fail(node_or_table(t, "shape"), path + ".shape",
+         path + ".shape = \"sphere\" needs a 3D scene; expected shape = \"cylinder\" for a disk in 2D",
+         "\"cylinder\" in 2D");
+  // The bounding box, for the domain and overlap checks.
+  for (int a = 0; a < 3; ++a) {
+    const bool along = b.shape.type == ShapeSpec::Type::Cylinder && a == b.shape.axis;
+    const Real half = a >= dim_ ? 0 : along && dim_ == 3 ? b.shape.length_m / 2 : b.shape.radius_m;
+    b.shape.min_m[a] = b.shape.center_m[a] - half;
+    b.shape.max_m[a] = b.shape.center_m[a] + half;
+  }
+}
+
+void Parser::load_stl(BodySpec& b, const toml::table& t, const std::string& path) const {
+  if (dim_ != 3)
+    fail(node_or_table(t, "shape"), path + ".shape",
+         path + ".shape = \"stl\" needs a 3D scene (an STL file is a surface in 3D); expected a 3D scene",
+         "simulation.dimension = 3");
+  ShapeSpec& s = b.shape;
+  // Relative to the scene file's folder; kept absolute, so that the resolved scene (and a restart
+  // from its checkpoint) names the very file that was read.
+  std::filesystem::path file(s.file);
+  if (file.is_relative()) file = std::filesystem::path(file_).parent_path() / file;
+  s.file = std::filesystem::absolute(file).lexically_normal().string();
+  const std::string expected = "a closed triangulated surface in a binary or ASCII STL file";
+  std::vector<std::array<Point, 3>> raw;
+  try {
+    raw = read_stl(s.file);
+  } catch (const std::runtime_error& e) {
+    fail(node_or_table(t, "file"), path + ".file", path + ".file: " + e.what() + "; expected " + expected, expected);
+  }
+  TriangleMesh mesh;
+  s.triangles_m.clear();
+  Point lo{}, hi{};
+  lo.fill(std::numeric_limits<Real>::infinity());
+  hi.fill(-std::numeric_limits<Real>::infinity());
+  for (const auto& tri : raw) {
+    std::array<Point, 3> m{};
+    std::array<Vec<3>, 3> v;
+    for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t a = 0; a < 3; ++a) {
+        if (!std::isfinite(tri[k][a]))
+          fail(node_or_table(t, "file"), path + ".file",
+               path + ".file: '" + s.file + "' has a vertex coordinate that is not a finite number; expected " + expected,
+               expected);
+        m[k][a] = s.scale * tri[k][a] + s.translate_m[a];
+        v[k][static_cast<Eigen::Index>(a)] = m[k][a];
+        lo[a] = std::min(lo[a], m[k][a]);
+        hi[a] = std::max(hi[a], m[k][a]);
+      }
+    s.triangles_m.push_back(m);
+    mesh.triangles.push_back(v);
+  }
+  if (const std::string problem = check_closed_surface(mesh); !problem.empty())
+    fail(node_or_table(t, "file"), path + ".file",
+         path + ".file: '" + s.file + "' (in metres, after translate_m): " + problem + "; expected " + expected, expected);
+  s.min_m = lo;
+  s.max_m = hi;
 }
 
 Box Parser::occupied_box(const BodySpec& b) const {
@@ -809,7 +879,7 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) const {
                  format_toml_value(KeyValue{b.shape.max_m[2]}) + "]: expected " + e,
              e);
       }
-    } else {
+    } else if (b.shape.type == ShapeSpec::Type::Box || b.shape.type == ShapeSpec::Type::Tank) {
       for (int a = 0; a < dim; ++a) {
         if (!(b.shape.min_m[a] < b.shape.max_m[a])) {
           const std::string e = "every component > " + path + ".min_m = " + point_text(b.shape.min_m, dim);
@@ -821,12 +891,24 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) const {
 
     const Box box = occupied_box(b);
     if (!inside(box)) {
-      const std::string key = b.shape.type == ShapeSpec::Type::Polygon ? "vertices_m"
-                              : b.shape.type == ShapeSpec::Type::Wedge ? "keel_m"
-                                                                       : "max_m";
+      const ShapeSpec::Type type = b.shape.type;
+      const std::string key = type == ShapeSpec::Type::Polygon                                       ? "vertices_m"
+                              : type == ShapeSpec::Type::Wedge                                       ? "keel_m"
+                              : type == ShapeSpec::Type::Cylinder || type == ShapeSpec::Type::Sphere ? "center_m"
+                              : type == ShapeSpec::Type::Stl                                         ? "file"
+                                                                                                     : "max_m";
       std::string what = box_text(box, dim);
-      if (b.shape.type == ShapeSpec::Type::Tank)
+      if (type == ShapeSpec::Type::Tank)
         what += " (inner box grown by (wall_layers + dummy_layers) l0 for the walls)";
+      if (type == ShapeSpec::Type::Stl) {
+        // A surface in millimetres read as metres is 1000x too large: say so.
+        Real size = 0, room = 0;
+        for (int a = 0; a < dim; ++a)
+          size = std::max(size, box.hi[a] - box.lo[a]), room = std::max(room, domain.hi[a] - domain.lo[a]);
+        what += size > 10 * room ? " — the surface is " + format_toml_value(KeyValue{size}) +
+                                        " m across, over 10x the domain: is the file in millimetres (units = \"mm\")?"
+                                  : " (the STL's vertices in metres, plus translate_m)";
+      }
       const std::string e = "a body inside the domain " + box_text(domain, dim);
       fail(node_or_table(t, key), path + "." + key, who + " lies outside the domain: its box " + what + "; expected " + e,
            e);

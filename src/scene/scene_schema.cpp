@@ -338,11 +338,44 @@ TableSchema<BodySpec> body_keys() {
                   .require(),
               choice<S>("shape", [](auto& b) -> auto& { return b.shape.type; },
                         {{"box", ShapeSpec::Type::Box}, {"polygon", ShapeSpec::Type::Polygon}, {"tank", ShapeSpec::Type::Tank},
-                         {"wedge", ShapeSpec::Type::Wedge}},
+                         {"wedge", ShapeSpec::Type::Wedge}, {"cylinder", ShapeSpec::Type::Cylinder},
+                         {"sphere", ShapeSpec::Type::Sphere}, {"stl", ShapeSpec::Type::Stl}},
                         "Geometry: an axis-aligned box, a polygon (extruded in 3D), a tank (walls around a box; "
-                        "kind must be wall) or a wedge (two flat panels, keel down, each on a lattice that follows "
-                        "its slope).")
+                        "kind must be wall), a wedge (two flat panels, keel down, each on a lattice that follows "
+                        "its slope), a cylinder (in 2D a disk), a sphere (3D) or a closed triangulated surface from "
+                        "an STL file (3D).")
                   .require(),
+              vector<S>("center_m", [](auto& b) -> auto& { return b.shape.center_m; }, "m",
+                        "Cylinder or sphere: its centre (a cylinder's: the middle of its axis).")
+                  .require()
+                  .only_when("shape", {"cylinder", "sphere"}),
+              number<S>("radius_m", [](auto& b) -> auto& { return b.shape.radius_m; }, "m", bounds::gt(0),
+                        "Cylinder or sphere: its radius.")
+                  .require()
+                  .only_when("shape", {"cylinder", "sphere"}),
+              choice<S>("axis", [](auto& b) -> auto& { return b.shape.axis; }, {{"x", 0}, {"y", 1}, {"z", 2}},
+                        "Cylinder: the coordinate axis its axis is parallel to.")
+                  .require()
+                  .only_when("shape", {"cylinder"})
+                  .only_in_dimension(3),
+              number<S>("length_m", [](auto& b) -> auto& { return b.shape.length_m; }, "m", bounds::gt(0),
+                        "Cylinder: its length along the axis (flat ends at center -+ length/2).")
+                  .require()
+                  .only_when("shape", {"cylinder"})
+                  .only_in_dimension(3),
+              text<S>("file", [](auto& b) -> auto& { return b.shape.file; },
+                      "STL: path of a closed triangulated surface (binary or ASCII STL), relative to the scene "
+                      "file's folder; triangles counter-clockwise seen from outside (outward normals).")
+                  .require()
+                  .only_when("shape", {"stl"}),
+              choice<S>("units", [](auto& b) -> auto& { return b.shape.scale; },
+                        {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}},
+                        "STL: the length unit of the file's coordinates (STL files carry none; CAD tools often "
+                        "write millimetres); each vertex v becomes v [units] in metres + translate_m.")
+                  .only_when("shape", {"stl"}),
+              vector<S>("translate_m", [](auto& b) -> auto& { return b.shape.translate_m; }, "m",
+                        "STL: shift added to every vertex after its conversion to metres.")
+                  .only_when("shape", {"stl"}),
               vector<S>("keel_m", [](auto& b) -> auto& { return b.shape.keel_m; }, "m",
                         "Wedge: the keel (apex) point of the bottom surface.")
                   .require()
@@ -693,7 +726,7 @@ std::string escape_cell(const std::string& s) {
 
 template <class S>
 void markdown_rows(std::ostringstream& out, const TableSchema<S>& table, const std::string& prefix) {
-  const S defaults{};
+  static const S defaults{};  // static: GCC 12 warns a false maybe-uninitialized on a local copy
   for (const auto& k : table.keys) {
     std::string allowed;
     switch (k.type) {

@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace mpsfsi {
 namespace {
@@ -60,6 +63,82 @@ TEST(BuildParticles, PerturbationMovesEachCoordinateByAtMostItsAmplitudeReproduc
   EXPECT_LT(std::abs(mean_x), mean_bound);
   EXPECT_LT(std::abs(mean_y), mean_bound);
   for (Index i = 0; i < b.size(); ++i) EXPECT_EQ(xb[i], xc[i]);
+}
+
+}  // namespace
+}  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// A 3D scene with the cube of tests/unit/scene/stl/cube_100mm.stl as a wall (units = "mm", moved
+// by translate_m), a sphere of fluid and a z-axis cylinder of solid; the file label puts the scene
+// in tests/unit/scene/, so the STL path resolves relative to it.
+std::string shapes_scene(const std::string& stl_body) {
+  return R"(
+[simulation]
+name = "shapes"
+dimension = 3
+particle_spacing_m = 0.01
+end_time_s = 0.1
+gravity_m_s2 = [0.0, 0.0, -9.81]
+[domain]
+min_m = [-0.5, -0.5, -0.5]
+max_m = [0.5, 0.5, 0.5]
+[fluid]
+[[body]]
+name = "ball"
+kind = "fluid"
+shape = "sphere"
+center_m = [0.2, 0.2, 0.2]
+radius_m = 0.1
+[[body]]
+name = "rod"
+kind = "solid"
+material = "aluminium"
+shape = "cylinder"
+center_m = [-0.2, -0.2, 0.0]
+radius_m = 0.05
+axis = "z"
+length_m = 0.3
+[[body]]
+name = "block"
+kind = "wall"
+shape = "stl"
+)" + stl_body;
+}
+
+const std::string kSceneLabel = std::string(MPSFSI_SOURCE_DIR) + "/tests/unit/scene/shapes.toml";
+
+// The STL cube fills as the box it is: 10^3 particles, 2 wall layers (10^3 - 6^3) over 6^3 dummies.
+TEST(BuildParticles, StlCubeCylinderAndSphereFillTheirVolumes) {
+  const Scene scene = parse_scene_string(
+      shapes_scene("file = \"stl/cube_100mm.stl\"\nunits = \"mm\"\ntranslate_m = [-0.3, 0.1, -0.4]\nwall_layers = 2\n"),
+      kSceneLabel);
+  ASSERT_EQ(scene.bodies[2].shape.triangles_m.size(), 12u);
+  EXPECT_NEAR(scene.bodies[2].shape.max_m[0], -0.2, 1e-12);
+  ParticleSystem<3> ps;
+  build_particles<3>(scene, ps);
+  EXPECT_EQ(ps.range(Kind::Wall).size(), 1000u - 216u);
+  EXPECT_EQ(ps.range(Kind::Dummy).size(), 216u);
+  const Real l3 = 1e-6;
+  const Real ball = 4.0 / 3 * std::numbers::pi * 1e-3, rod = std::numbers::pi * 0.05 * 0.05 * 0.3;
+  EXPECT_NEAR(ps.range(Kind::Fluid).size() * l3, ball, 0.05 * ball);
+  EXPECT_NEAR(ps.range(Kind::Solid).size() * l3, rod, 0.08 * rod);
+}
+
+// A surface read in the wrong units that fills nothing says so (exit 2 in the app): a 0.1 m cube
+// written in metres, read as millimetres, is 0.1 mm across.
+TEST(BuildParticles, AnStlThatFillsNothingAsksAboutItsUnits) {
+  const Scene scene = parse_scene_string(shapes_scene("file = \"stl/cube_0.1m.stl\"\nunits = \"mm\"\n"), kSceneLabel);
+  ParticleSystem<3> ps;
+  try {
+    build_particles<3>(scene, ps);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contains no particle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("are the STL's units right?"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
