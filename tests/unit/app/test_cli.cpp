@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -200,8 +201,9 @@ direction = [0.0, 1.0]
 // the last good state (the step before the failure) for inspection: failure_last_good.h5, a
 // checkpoint whose values are finite and inside the domain, also the last frame of the VTK series;
 // the failing state in failure_state.vtu; summary.json names both.
+template <int Dim = 2>
 static void expect_blow_up_diagnosis(const std::string& name, const std::string& args, const std::string& what,
-                              const std::string& limit, bool vtk) {
+                                     const std::string& limit, bool vtk) {
   SCOPED_TRACE(name);
   const fs::path dir = fresh_dir(name);
   const fs::path out = dir / "out";
@@ -226,8 +228,8 @@ static void expect_blow_up_diagnosis(const std::string& name, const std::string&
   if (failed_step > 1) {  // at step 1 the last good state is the start (no step taken yet)
     EXPECT_GT(info.state.dt_s, 0);
   }
-  mpsfsi::ParticleSystem<2> ps;
-  (void)mpsfsi::read_checkpoint<2>(good, ps);
+  mpsfsi::ParticleSystem<Dim> ps;
+  (void)mpsfsi::read_checkpoint<Dim>(good, ps);
   ASSERT_GT(ps.size(), 0);
   const auto x = ps[ps.position];
   const auto u = ps[ps.velocity];
@@ -263,6 +265,61 @@ TEST(Cli, NumericalFailureExitsThreeWithADiagnosis) {
                            "--set solid.hourglass_coefficient=5 --set solid.time_step_safety=1.0 "
                            "--set time_step.max_dt_s=1e-4 --set output.vtk=false" + no_retry,
                            "energy growth", "health.max_energy_ratio", false);
+}
+
+// The same diagnosis in 3D: the 3D dam break (examples/dam_break_3d, coarse) under 10^6 g along -z.
+TEST(Cli, ThreeDimensionalNumericalFailureExitsThreeWithADiagnosis) {
+  const std::string dam_break = std::string(MPSFSI_SOURCE_DIR) + "/examples/dam_break_3d/scene.toml "
+                                "--set simulation.particle_spacing_m=0.016 --set time_step.max_retries=0";
+  expect_blow_up_diagnosis<3>("pileup_3d", dam_break + " \"--set=simulation.gravity_m_s2=[0.0,0.0,-1.0e7]\"",
+                              "piled onto each other", "health.max_number_density_ratio", true);
+}
+
+// A 3D scene runs end to end with every output: the coarse 3D dam break with an STL cube (in mm)
+// standing on the tank floor as a wall body and a sphere of water dropped beside it.
+TEST(Cli, ThreeDimensionalRunWithAnStlBodyWritesEveryOutputFile) {
+  const fs::path dir = fresh_dir("run_3d");
+  std::string text = read_file(fs::path(MPSFSI_SOURCE_DIR) / "examples/dam_break_3d/scene.toml");
+  text += "\n[[body]]\nname = \"block\"\nkind = \"wall\"\nshape = \"stl\"\nfile = \"" + std::string(MPSFSI_SOURCE_DIR) +
+          "/tests/unit/scene/stl/cube_100mm.stl\"\nunits = \"mm\"\ntranslate_m = [0.4, 0.01, 0.0]\nwall_layers = 2\n"
+          "\n[[body]]\nname = \"drop\"\nkind = \"fluid\"\nshape = \"sphere\"\ncenter_m = [0.25, 0.04, 0.3]\nradius_m = 0.035\n";
+  // The cube is 0.1 m wide: the tank, the column and the domain are widened to 0.12 m for it.
+  text = std::regex_replace(text, std::regex("max_m = \\[0.584, 0.08, 0.6\\]"), "max_m = [0.584, 0.12, 0.6]");
+  text = std::regex_replace(text, std::regex("max_m = \\[0.146, 0.08, 0.292\\]"), "max_m = [0.146, 0.12, 0.292]");
+  text = std::regex_replace(text, std::regex("max_m = \\[0.654, 0.15, 1.0\\]"), "max_m = [0.654, 0.19, 1.0]");
+  std::ofstream(dir / "scene.toml") << text;
+  const fs::path out = dir / "out";
+  const Result r = run_cli("run " + (dir / "scene.toml").string() + " --quiet --threads 1 --out " + out.string() +
+                           " --set simulation.particle_spacing_m=0.02 --set simulation.end_time_s=0.04 "
+                           "--set output.interval_s=0.02");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "particles.pvd"));
+  EXPECT_TRUE(fs::exists(out / "vtk" / "particles_000002.vtu"));  // t = 0, 0.02, 0.04
+  EXPECT_FALSE(fs::is_empty(out / "checkpoints"));
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"dimension\": 3"), std::string::npos) << summary;
+  // The cube (body 2): 5^3 particles at l0 = 0.02 m, its 2 outer layers walls, 1 dummy inside.
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints")) last = std::max(last, e.path());
+  mpsfsi::ParticleSystem<3> ps;
+  (void)mpsfsi::read_checkpoint<3>(last, ps);
+  const auto body = ps[ps.body];
+  int walls = 0, dummies = 0, drop = 0;
+  for (mpsfsi::Index i = 0; i < ps.size(); ++i) {
+    if (body[i] == 2) (ps.range(mpsfsi::Kind::Wall).contains(i) ? walls : dummies) += 1;
+    if (body[i] == 3) ++drop;
+  }
+  EXPECT_EQ(walls, 124);
+  EXPECT_EQ(dummies, 1);
+  EXPECT_NEAR(drop * 8e-6, 4.0 / 3 * 3.14159265 * std::pow(0.035, 3), 0.35 * 4.0 / 3 * 3.14159265 * std::pow(0.035, 3));
+  const std::string probes = read_file(out / "probes.csv");
+  EXPECT_EQ(probes.rfind("# units: s,Pa,Pa,m\ntime_s,p_right_wall,p_left_wall,front_x\n", 0), 0u) << probes;
+  // `mpsfsi check` reads the same scene.
+  const Result c = run_cli("check " + (dir / "scene.toml").string() + " --set simulation.particle_spacing_m=0.02");
+  EXPECT_EQ(c.code, 0) << c.output;
+  EXPECT_NE(c.output.find("valid 3D scene"), std::string::npos) << c.output;
+  fs::remove_all(dir);
 }
 
 // A step set by hand that is too long for the flow or the material stops the run with exit code 3

@@ -230,6 +230,22 @@ TEST(Restart, CoupledRunWithSubIterationsIsBitForBit) {
                                 "--set output.checkpoint_interval_s=0.02 --set output.interval_s=0.02");
 }
 
+// 3D: the coarse 3D dam break with each pressure model, and the coupled 3D plate floor (a heavy
+// plate under still water, {PPE <-> solid} sub-iterations), restart bit for bit as in 2D.
+TEST(Restart, ThreeDimensionalRunsAreBitForBit) {
+  const std::string dam_break = kSource + "/examples/dam_break_3d/scene.toml";
+  const std::string coarse = "--set simulation.particle_spacing_m=0.016 --set simulation.end_time_s=0.01 "
+                             "--set output.checkpoint_interval_s=0.005 --set output.interval_s=0.005";
+  expect_restart_is_bit_for_bit("fluid_3d", dam_break, coarse);
+  expect_restart_is_bit_for_bit("weakly_compressible_3d", dam_break,
+                                coarse + " --set fluid.pressure_model=weakly_compressible --set fluid.sound_speed_m_s=25");
+  expect_restart_is_bit_for_bit("coupled_3d", kSource + "/tests/stability/plate_floor_3d.toml",
+                                "--set material.light.density_kg_m3=2700 --set simulation.particle_spacing_m=0.02 "
+                                "--set probe.0.radius_m=0.02 --set simulation.end_time_s=0.02 "
+                                "--set output.checkpoint_interval_s=0.01 --set output.interval_s=0.01 "
+                                "--set output.vtk=true");
+}
+
 // The light plate under still water (tests/stability/plate_floor.toml): steps are retried and the
 // coupling's residual cap holds while the checkpoint is written (docs/coupling.md §9); both caps, the
 // retry log and the capped-step count continue from it.
