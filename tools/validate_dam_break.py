@@ -53,6 +53,11 @@ def main():
                     help="also require rms_mps <= this (RMS against Koshizuka & Oka's MPS curve)")
     ap.add_argument("--experiment-band", choices=["assert", "report"], default="assert",
                     help="assert max_outside <= --tolerance, or only report it (the model's known limit)")
+    ap.add_argument("--compare-2d", action="store_true",
+                    help="a 3D scene: also run examples/dam_break at the same l0 (into OUT/2d; with --existing, "
+                         "read it there) and report the front's RMS and mean difference against it")
+    ap.add_argument("--tolerance-2d", type=float, default=None,
+                    help="with --compare-2d: also require RMS(Z - Z_2D) <= this (in Z) for T <= t_max")
     ap.add_argument("--no-plot", action="store_true")
     args = ap.parse_args()
 
@@ -67,10 +72,30 @@ def main():
     summary = mt.read_summary(args.out)
     if "front_x" not in probes:
         mt.fail("the scene has no probe named front_x")
-    T = [t * (2 * G / L) ** 0.5 for t in probes["time_s"]]
-    # The probe gives the outermost particle centre; the water surface lies half a spacing beyond.
-    half = 0.5 * summary["particle_spacing_m"]
-    Z = [(x + half) / L for x in probes["front_x"]]
+
+    def front(out_dir, probes_, summary_):
+        T_ = [t * (2 * G / L) ** 0.5 for t in probes_["time_s"]]
+        # The probe gives the outermost particle centre; the water surface lies half a spacing beyond.
+        half = 0.5 * summary_["particle_spacing_m"]
+        return T_, [(x + half) / L for x in probes_["front_x"]]
+
+    T, Z = front(args.out, probes, summary)
+    rms_2d = mean_2d = float("nan")
+    T2 = Z2 = None
+    if args.compare_2d:
+        out2 = os.path.join(args.out, "2d")
+        if not args.existing:
+            l0 = summary["particle_spacing_m"]
+            end = args.t_max / (2 * G / L) ** 0.5 + 0.01
+            code, _ = mt.run_scene(args.binary, os.path.join(mt.ROOT, "examples", "dam_break", "scene.toml"), out2,
+                                   [f"simulation.end_time_s={end:.4f}", f"simulation.particle_spacing_m={l0!r}",
+                                    "domain.min_m=[-0.07,-0.07]", "domain.max_m=[0.654,1.5]"], args.threads)
+            if code != 0:
+                mt.fail(f"mpsfsi exited with {code} on the 2D run")
+        T2, Z2 = front(out2, mt.read_probes(out2), mt.read_summary(out2))
+        d = [mt.interp(t, T, Z) - z for t, z in zip(T2, Z2) if t <= args.t_max and mt.interp(t, T, Z) is not None]
+        rms_2d = (sum(x * x for x in d) / len(d)) ** 0.5
+        mean_2d = sum(d) / len(d)
 
     data_dir = os.path.join(mt.DATA, "dam_break_2d")
     refs = {
@@ -103,9 +128,11 @@ def main():
     print(f"Koshizuka & Oka's own MPS result lies up to {ko_mps_outside:.3f} in Z outside the experimental band "
           f"(same metric): max_outside_KO_MPS")
 
-    print("case,l0_m,particles_fluid,steps,wall_time_s,rms_Z_vs_KO,max_outside_band_Z,points_in_band_check,rms_Z_vs_KO_MPS")
+    print("case,l0_m,particles_fluid,steps,wall_time_s,rms_Z_vs_KO,max_outside_band_Z,points_in_band_check,rms_Z_vs_KO_MPS"
+          + (",rms_Z_vs_2D,mean_Z_minus_2D" if args.compare_2d else ""))
     print(f"dam_break_front,{summary['particle_spacing_m']:g},{summary['particles']['fluid']},{summary['steps']},"
-          f"{summary.get('wall_time_s', wall or 0):.1f},{rms_ko:.4f},{max_outside:.4f},{n_checked},{rms_mps:.4f}")
+          f"{summary.get('wall_time_s', wall or 0):.1f},{rms_ko:.4f},{max_outside:.4f},{n_checked},{rms_mps:.4f}"
+          + (f",{rms_2d:.4f},{mean_2d:+.4f}" if args.compare_2d else ""))
 
     if not args.no_plot:
         import matplotlib
@@ -115,7 +142,9 @@ def main():
         for (name, (rt, rz)), m in zip(refs.items(), "osd"):
             ax.plot(rt, rz, m, mfc="none", label=name)
         ax.plot(mps_T, mps_Z, "--", color="0.5", label="Koshizuka & Oka 1996 MPS")
-        ax.plot(T, Z, "-", color="k", label=f"mpsfsi ({summary['particles']['fluid']} fluid particles)")
+        ax.plot(T, Z, "-", color="k", label=f"mpsfsi {summary.get('dimension', 2)}D ({summary['particles']['fluid']} fluid particles)")
+        if T2 is not None:
+            ax.plot(T2, Z2, ":", color="C3", label=f"mpsfsi 2D, same l0: RMS difference {rms_2d:.3f}")
         ax.set_xlim(0, max(args.t_max + 0.5, 3.5))
         ax.set_ylim(0.9, 4.2)
         ax.set_xlabel("T = t sqrt(2g/L)")
@@ -133,6 +162,10 @@ def main():
           + ("" if args.experiment_band == "assert" else
              " (the 2D inviscid model's known limit: Koshizuka & Oka's own MPS result misses the band as well)"))
     ok = in_band or args.experiment_band == "report"
+    if args.compare_2d and args.tolerance_2d is not None:
+        good = rms_2d <= args.tolerance_2d
+        ok = ok and good
+        print(f"{'PASS' if good else 'FAIL'}: RMS against the 2D run at the same l0 {rms_2d:.4f} <= {args.tolerance_2d} in Z")
     if args.mps_tolerance is not None:
         good = rms_mps <= args.mps_tolerance
         ok = ok and good

@@ -6,6 +6,8 @@ Runs examples/oscillating_plate/scene.toml at several resolutions H / l0 (or use
 results already under --out/h<N>), reads the tip displacement probe `tip` and summary.json, and
 compares with small-amplitude Euler-Bernoulli theory in plane strain:
   omega = sqrt(E H^2 k^4 / (12 rho (1 - nu^2))),  k = 1.875104 / L,   T = 2 pi / omega  (0.254 s)
+or, for a 3D scene (a beam with free sides, examples/oscillating_plate/beam_3d.toml), with E for
+E / (1 - nu^2) (beam theory: T = 0.2768 s, A = 0.0251 m there)
   A = V_tip / omega,  V_tip = V_f c0 the tip velocity of the initial mode shape      (0.0231 m)
 The plate parameters (L, H, E, nu, rho, V_tip) are read from the scene file and the overrides.
 Per resolution:
@@ -75,6 +77,10 @@ def main():
     ap.add_argument("--amplitude-vf", type=float, nargs="*", default=[], help="extra V_f values at the middle resolution")
     ap.add_argument("--criterion", choices=["finest", "extrapolated"], default="finest",
                     help="which values the tolerances apply to")
+    ap.add_argument("--compare-2d", type=float, default=None, metavar="TOL",
+                    help="a 3D slab: also run examples/oscillating_plate (2D, plane strain) at each l0 (into OUT/2d_hN; "
+                         "with --existing, read there) and pass on |T / T_2D - 1| <= TOL at every resolution instead of "
+                         "the absolute tolerances (which are then reported)")
     ap.add_argument("--no-plot", action="store_true")
     args = ap.parse_args()
 
@@ -86,19 +92,29 @@ def main():
     H = val("body.0.max_m")[1] - val("body.0.min_m")[1]
     x_tip = val("body.0.max_m")[0]
     y_mid = 0.5 * (val("body.0.max_m")[1] + val("body.0.min_m")[1])
+    three_d = val("simulation.dimension") == 3
+    z_mid = 0.5 * (val("body.0.max_m")[2] + val("body.0.min_m")[2]) if three_d else None
+    # 2D: plane strain (the scene's plane model); 3D: a beam with free sides, E itself, unless the
+    # plate is a slab periodic across z (plane strain again).
+    slab = three_d and "z" in (mt.scene_value(scene, args.set, "domain.periodic", []) or [])
+    beam = three_d and not slab
+    E_bend = E if beam else E / (1 - nu * nu)
+    theory = ("Euler-Bernoulli beam (3D, free sides)" if beam else
+              "Euler-Bernoulli (plane strain" + (", 3D slab periodic in z)" if slab else ")"))
     v_tip = val("body.0.mode_tip_velocity_m_s")
     c0 = math.sqrt(E / (3 * (1 - 2 * nu)) / rho)
     k = KL / L
-    omega = math.sqrt(E * H * H * k ** 4 / (12 * rho * (1 - nu * nu)))
+    omega = math.sqrt(E_bend * H * H * k ** 4 / (12 * rho))
     T, A = 2 * math.pi / omega, v_tip / omega
-    print(f"Euler-Bernoulli (plane strain): T = {T:.4f} s, A = V_tip / omega = {A:.5f} m "
+    print(f"{theory}: T = {T:.4f} s, A = V_tip / omega = {A:.5f} m "
           f"(V_tip = {v_tip} m/s = {v_tip / c0:.4f} c0, c0 = {c0:.3f} m/s)")
 
     def run(tag, n, extra):
         l0 = H / n
         out = os.path.join(args.out, tag)
         sets = [f"simulation.particle_spacing_m={l0!r}", f"simulation.end_time_s={args.t_end!r}",
-                f"probe.0.position_m=[{x_tip - 0.5 * l0!r}, {y_mid!r}]", f"probe.0.radius_m={1.5 * l0!r}",
+                f"probe.0.position_m=[{x_tip - 0.5 * l0!r}, {y_mid!r}" + (f", {z_mid!r}]" if three_d else "]"),
+                f"probe.0.radius_m={1.5 * l0!r}",
                 "output.vtk=false"] + args.set + extra
         if not args.existing:
             code, _ = mt.run_scene(args.binary, args.scene, out, sets, args.threads)
@@ -180,6 +196,24 @@ def main():
         fig.savefig(png, dpi=110)
         print(f"plot: {png}")
 
+    two_d = {}
+    if args.compare_2d is not None:
+        scene_2d = os.path.join(mt.ROOT, "examples", "oscillating_plate", "scene.toml")
+        for n in ns:
+            l0 = H / n
+            out = os.path.join(args.out, f"2d_h{n}")
+            if not args.existing:
+                code, _ = mt.run_scene(args.binary, scene_2d, out,
+                                       [f"simulation.particle_spacing_m={l0!r}", f"simulation.end_time_s={args.t_end!r}",
+                                        f"probe.0.position_m=[{x_tip - 0.5 * l0!r}, {y_mid!r}]",
+                                        f"probe.0.radius_m={1.5 * l0!r}", "output.vtk=false"], args.threads)
+                if code != 0:
+                    mt.fail(f"mpsfsi exited with {code} (2D, H/l0 = {n})")
+            two_d[n] = analyse(out, omega)
+            print(f"2D plane strain at H/l0 = {n}: period {two_d[n]['period']:.5f} s; this run / 2D - 1 = "
+                  f"{100 * (res[n]['period'] / two_d[n]['period'] - 1):+.2f} % (period), "
+                  f"{100 * (res[n]['amplitude'] / two_d[n]['amplitude'] - 1):+.2f} % (amplitude)")
+
     fine = res[ns[-1]]
     ok = True
     if args.criterion == "extrapolated":
@@ -207,6 +241,16 @@ def main():
     if hg_shift is not None and abs(hg_shift) >= 0.01:
         print(f"FAIL: the hourglass control moves the period by {100 * hg_shift:+.2f} % (>= 1 %)")
         ok = False
+    if args.compare_2d is not None:
+        if not ok:
+            print("(the absolute criteria above are reported, not asserted, with --compare-2d)")
+        ok = True
+        for n in ns:
+            d = res[n]["period"] / two_d[n]["period"] - 1
+            good = abs(d) <= args.compare_2d
+            ok = ok and good
+            print(f"{'PASS' if good else 'FAIL'}: period {100 * d:+.2f} % from the 2D run at H/l0 = {n} "
+                  f"(tolerance {100 * args.compare_2d:g} %)")
     print("PASS" if ok else "FAIL")
     return 0 if ok else 1
 

@@ -13,12 +13,13 @@ class BruteForceSearch final : public NeighborSearch<Dim> {
     points_.assign(points.begin(), points.end());
     const Index n = static_cast<Index>(points.size());
     out.radius = radius;
+    out.periodic = periodic_;
     out.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
     out.indices.clear();
     const Real r2 = radius * radius;
     for (Index i = 0; i < n; ++i) {
       for (Index j = 0; j < n; ++j)
-        if (j != i && (points[j] - points[i]).squaredNorm() < r2) out.indices.push_back(j);
+        if (j != i && out.separation<Dim>(points[i], points[j]).squaredNorm() < r2) out.indices.push_back(j);
       out.offsets[i + 1] = out.indices.size();
     }
   }
@@ -26,12 +27,14 @@ class BruteForceSearch final : public NeighborSearch<Dim> {
     out.clear();
     const Real r2 = radius * radius;
     for (Index j = 0; j < static_cast<Index>(points_.size()); ++j)
-      if ((points_[j] - q).squaredNorm() < r2) out.push_back(j);
+      if (periodic_.minimum_image<Dim>(points_[j] - q).squaredNorm() < r2) out.push_back(j);
   }
+  void set_periodic(const PeriodicAxes& axes) override { periodic_ = axes; }
   [[nodiscard]] const char* name() const override { return "brute_force"; }
 
  private:
   std::vector<Vec<Dim>> points_;
+  PeriodicAxes periodic_;
 };
 
 }  // namespace mpsfsi

@@ -230,6 +230,71 @@ void CellListSearch<Dim>::scan_chunk(Index chunk, Real r2, NeighborList& out) co
 
 template <int Dim>
 void CellListSearch<Dim>::build(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) {
+  out.periodic = periodic_;
+  if (!periodic_.any()) {
+    originals_ = static_cast<Index>(points.size());
+    build_points(points, radius, out);
+    return;
+  }
+  check_radius(radius, "CellListSearch::build");
+  for (int a = 0; a < Dim; ++a)
+    if (periodic_.on(a) && periodic_.period[static_cast<std::size_t>(a)] < 2 * radius)
+      throw std::invalid_argument("CellListSearch::build: the period " +
+                                  std::to_string(periodic_.period[static_cast<std::size_t>(a)]) + " m along axis " +
+                                  std::to_string(a) + " is shorter than twice the search radius " +
+                                  std::to_string(radius) + " m");
+  // The points wrapped into the periodic box, then one image per point and shift combination
+  // (-P, 0, +P per periodic axis, not all 0) that lands within the radius of the box.
+  const auto n = static_cast<Index>(points.size());
+  originals_ = n;
+  extended_.resize(n);
+  image_source_.clear();
+  for_each_index(0, n, [&](Index i) { extended_[i] = periodic_.wrap<Dim>(points[i]); });
+  for (Index i = 0; i < n; ++i) {
+    // Per axis: the shifts whose image is within reach (0 always; +P near the lower face, -P near the upper).
+    std::array<std::array<Real, 3>, Dim> shifts{};
+    std::array<int, Dim> count{};
+    for (int a = 0; a < Dim; ++a) {
+      const auto s = static_cast<std::size_t>(a);
+      count[s] = 1;
+      shifts[s][0] = 0;
+      if (!periodic_.on(a)) continue;
+      const Real u = extended_[i][a] - periodic_.lo[s], p = periodic_.period[s];
+      if (u < radius) shifts[s][static_cast<std::size_t>(count[s]++)] = p;
+      if (u > p - radius) shifts[s][static_cast<std::size_t>(count[s]++)] = -p;
+    }
+    int combos = 1;
+    for (int a = 0; a < Dim; ++a) combos *= count[static_cast<std::size_t>(a)];
+    for (int c = 1; c < combos; ++c) {  // c = 0: every shift 0, the point itself
+      Vec<Dim> y = extended_[i];
+      int code = c;
+      for (int a = 0; a < Dim; ++a) {
+        const auto s = static_cast<std::size_t>(a);
+        y[a] += shifts[s][static_cast<std::size_t>(code % count[s])];
+        code /= count[s];
+      }
+      extended_.push_back(y);
+      image_source_.push_back(i);
+    }
+  }
+  build_points(extended_, radius, extended_list_);
+  // The rows of the points, each image replaced by its point (at most one image per point within
+  // reach: P >= 2 radius), sorted.
+  out.radius = radius;
+  out.offsets.resize(static_cast<std::size_t>(n) + 1);
+  for (Index i = 0; i <= n; ++i) out.offsets[i] = extended_list_.offsets[i];
+  out.indices.resize(out.offsets[n]);
+  for_each_index(0, n, [&](Index i) {
+    const auto row = extended_list_[i];
+    Index* dst = out.indices.data() + out.offsets[i];
+    for (std::size_t m = 0; m < row.size(); ++m) dst[m] = row[m] < n ? row[m] : image_source_[row[m] - n];
+    std::sort(dst, dst + row.size());
+  });
+  n_ = static_cast<Index>(extended_.size());
+}
+
+template <int Dim>
+void CellListSearch<Dim>::build_points(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) {
   check_radius(radius, "CellListSearch::build");
   if (points.size() >= static_cast<std::size_t>(std::numeric_limits<Index>::max() / 2))
     throw std::length_error("CellListSearch::build: too many points for 32-bit indices");
@@ -338,6 +403,35 @@ void CellListSearch<Dim>::build(std::span<const Vec<Dim>> points, Real radius, N
 
 template <int Dim>
 void CellListSearch<Dim>::query(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const {
+  if (!periodic_.any()) {
+    query_points(q, radius, out);
+    return;
+  }
+  // Every image of q (shifts -P, 0, +P per periodic axis) against the grid of the last build; the
+  // images stored there map back to their points, duplicates removed.
+  if (!q.allFinite()) throw std::domain_error("CellListSearch::query: the query point is not finite");
+  const Vec<Dim> w = periodic_.wrap<Dim>(q);
+  std::vector<Index> part;
+  out.clear();
+  int combos = 1;
+  for (int a = 0; a < Dim; ++a) combos *= periodic_.on(a) ? 3 : 1;
+  for (int c = 0; c < combos; ++c) {
+    Vec<Dim> y = w;
+    int code = c;
+    for (int a = 0; a < Dim; ++a) {
+      if (!periodic_.on(a)) continue;
+      y[a] += periodic_.period[static_cast<std::size_t>(a)] * (code % 3 - 1);
+      code /= 3;
+    }
+    query_points(y, radius, part);
+    for (const Index k : part) out.push_back(k < originals_ ? k : image_source_[k - originals_]);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+template <int Dim>
+void CellListSearch<Dim>::query_points(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const {
   check_radius(radius, "CellListSearch::query");
   if (!q.allFinite()) throw std::domain_error("CellListSearch::query: the query point is not finite");
   out.clear();

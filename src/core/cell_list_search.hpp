@@ -34,6 +34,12 @@ class CellListSearch final : public NeighborSearch<Dim> {
   void build(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) override;
   /// all j with |x_j - q| < radius (any radius, any q), sorted ascending.
   void query(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const override;
+  /// Periodic axes (core/periodic_axes.hpp): build() then also lists, for each point, the points
+  /// whose nearest image lies within the radius. It adds the images of the points within the
+  /// radius of a periodic face to the grid, searches as for open axes and maps each image back to
+  /// its point. Needs P >= 2 radius along every periodic axis (else std::invalid_argument), so that
+  /// no point has two images, or its own, within reach.
+  void set_periodic(const PeriodicAxes& axes) override { periodic_ = axes; }
   [[nodiscard]] const char* name() const override { return "cell_list"; }
 
   /// Edge of one grid cell [m] of the last build (>= radius).
@@ -64,6 +70,15 @@ class CellListSearch final : public NeighborSearch<Dim> {
   void candidate_ranges(const Cell& c, CandidateRanges& r) const;
   template <bool Fill>
   void scan_chunk(Index chunk, Real r2, NeighborList& out) const;
+  /// The search of the open axes over `points` (build() and query() add the periodic images).
+  void build_points(std::span<const Vec<Dim>> points, Real radius, NeighborList& out);
+  void query_points(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const;
+
+  PeriodicAxes periodic_;
+  Index originals_ = 0;                    ///< points of the last build before the periodic images
+  std::vector<Vec<Dim>> extended_;         ///< wrapped points, then their images
+  std::vector<Index> image_source_;        ///< point of each image
+  NeighborList extended_list_;
 
   // grid of the last build
   Index n_ = 0;

@@ -155,7 +155,7 @@ std::vector<Vec<Dim>> fill_wedge(const Vec<2>& keel, Real deadrise_rad, Real hal
 
 template <int Dim>
 BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner_max, Real l0, int wall_layers,
-                                int dummy_layers, bool open_top) {
+                                int dummy_layers, bool open_top, std::array<bool, 3> through) {
   check_spacing(l0);
   if (wall_layers < 0 || dummy_layers < 0) throw std::invalid_argument("layer counts must be >= 0");
   const int layers = wall_layers + dummy_layers;
@@ -173,9 +173,10 @@ BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner
   for (int d = 0; d < Dim; ++d) {
     auto& c = axis[static_cast<std::size_t>(d)];
     const auto [first, last] = lattice_index_range(inner_min[d], inner_max[d], l0);
-    for (int k = layers; k >= 1; --k) c.push_back({lattice_coordinate(first - k, l0), k});
+    const bool walls = !through[static_cast<std::size_t>(d)];
+    for (int k = layers; k >= 1 && walls; --k) c.push_back({lattice_coordinate(first - k, l0), k});
     for (long long k = first; k <= last; ++k) c.push_back({lattice_coordinate(k, l0), 0});
-    if (!(open_top && d == Dim - 1))
+    if (!(open_top && d == Dim - 1) && walls)
       for (int k = 1; k <= layers; ++k) c.push_back({lattice_coordinate(last + k, l0), k});
   }
   if constexpr (Dim == 2) axis[2] = {{0, 0}};
@@ -262,8 +263,8 @@ template std::vector<Vec<2>> fill_polygon<2>(std::span<const Vec<2>>, Real, Real
 template std::vector<Vec<3>> fill_polygon<3>(std::span<const Vec<2>>, Real, Real, Real);
 template std::vector<Vec<2>> fill_wedge<2>(const Vec<2>&, Real, Real, Real, Real, Real, Real, bool);
 template std::vector<Vec<3>> fill_wedge<3>(const Vec<2>&, Real, Real, Real, Real, Real, Real, bool);
-template BoundaryLayers<2> tank_layers<2>(const Vec<2>&, const Vec<2>&, Real, int, int, bool);
-template BoundaryLayers<3> tank_layers<3>(const Vec<3>&, const Vec<3>&, Real, int, int, bool);
+template BoundaryLayers<2> tank_layers<2>(const Vec<2>&, const Vec<2>&, Real, int, int, bool, std::array<bool, 3>);
+template BoundaryLayers<3> tank_layers<3>(const Vec<3>&, const Vec<3>&, Real, int, int, bool, std::array<bool, 3>);
 template BoundaryLayers<2> polygon_layers<2>(std::span<const Vec<2>>, Real, int, Real, Real);
 template BoundaryLayers<3> polygon_layers<3>(std::span<const Vec<2>>, Real, int, Real, Real);
 

@@ -8,6 +8,7 @@
 
 #include "core/types.hpp"
 
+#include <array>
 #include <cmath>
 #include <span>
 #include <utility>
@@ -59,10 +60,11 @@ struct BoundaryLayers {
 
 /// A rectangular tank whose inner (fluid-facing) box is [inner_min, inner_max]: layers are laid
 /// outside the inner box (corners included, Chebyshev distance), up to inner_max along the last
-/// axis when open_top, all round otherwise.
+/// axis when open_top, all round otherwise. No layers along the axes flagged in `through` (the
+/// periodic axes of the domain: the tank continues through them).
 template <int Dim>
 BoundaryLayers<Dim> tank_layers(const Vec<Dim>& inner_min, const Vec<Dim>& inner_max, Real l0, int wall_layers,
-                                int dummy_layers, bool open_top);
+                                int dummy_layers, bool open_top, std::array<bool, 3> through = {});
 
 /// A rigid polygonal body (2D) or extruded polygon (3D): lattice points inside it; those within
 /// wall_layers*l0 of its outline are wall particles, the rest dummies.

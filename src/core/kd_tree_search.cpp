@@ -163,6 +163,12 @@ void KdTreeSearch<Dim>::query(const Vec<Dim>& q, Real radius, std::vector<Index>
   std::sort(out.begin(), out.end());
 }
 
+template <int Dim>
+void KdTreeSearch<Dim>::set_periodic(const PeriodicAxes& axes) {
+  if (axes.any())
+    throw std::invalid_argument("KdTreeSearch: periodic axes are not supported; use the cell list search");
+}
+
 template class KdTreeSearch<2>;
 template class KdTreeSearch<3>;
 

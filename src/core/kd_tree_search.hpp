@@ -36,6 +36,8 @@ class KdTreeSearch final : public NeighborSearch<Dim> {
   void build(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) override;
   /// all j with |x_j - q| < radius, sorted ascending.
   void query(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const override;
+  /// Not supported: throws std::invalid_argument when an axis is periodic (use the cell list).
+  void set_periodic(const PeriodicAxes& axes) override;
   [[nodiscard]] const char* name() const override { return "kd_tree"; }
 
  private:

@@ -48,7 +48,7 @@ std::vector<Real> local_minimum(std::span<const Vec<Dim>> x, const NeighborList&
   for_each_index(0, static_cast<Index>(x.size()), [&](Index i) {
     Real m = phi[i];
     for (const Index j : nl[i])
-      if ((x[j] - x[i]).squaredNorm() < re2) m = std::min(m, phi[j]);
+      if (nl.separation<Dim>(x[i], x[j]).squaredNorm() < re2) m = std::min(m, phi[j]);
     phihat[i] = m;
   });
   return phihat;
@@ -102,7 +102,7 @@ ReferenceDensity particle_reference_density(std::span<const Vec<Dim>> x, const N
                                 " positions");
   Real n = 0, r2w = 0, count = 0;
   for (const Index j : nl[i]) {
-    const Real rr = (x[j] - x[i]).norm();
+    const Real rr = nl.separation<Dim>(x[i], x[j]).norm();
     if (rr >= w.re) continue;
     const Real wij = w.value(rr);
     n += wij;
@@ -120,7 +120,7 @@ void number_density(std::span<const Vec<Dim>> x, const NeighborList& nl, const W
   check_sizes<Dim>("number_density", x, nl, targets, out.size());
   for_each_index(targets, [&](Index i) {
     Real n = 0;
-    for (const Index j : nl[i]) n += w.value((x[j] - x[i]).norm());
+    for (const Index j : nl[i]) n += w.value(nl.separation<Dim>(x[i], x[j]).norm());
     out[i] = n;
   });
 }
@@ -133,7 +133,7 @@ void neighbor_count(std::span<const Vec<Dim>> x, const NeighborList& nl, const W
   for_each_index(targets, [&](Index i) {
     Real c = 0;
     for (const Index j : nl[i])
-      if ((x[j] - x[i]).squaredNorm() < re2) c += 1;
+      if (nl.separation<Dim>(x[i], x[j]).squaredNorm() < re2) c += 1;
     out[i] = c;
   });
 }
@@ -299,7 +299,7 @@ void laplacian(std::span<const Vec<Dim>> x, const NeighborList& nl, const Weight
   for_each_index(targets, [&](Index i) {
     Real s = 0;
     for (const Index j : nl[i]) {
-      const Real r = (x[j] - x[i]).norm();
+      const Real r = nl.separation<Dim>(x[i], x[j]).norm();
       s += laplacian_pair_coefficient<Dim>(form, w, r, n0, lambda0) * (phi[j] - phi[i]);
     }
     out[i] = s;
@@ -313,7 +313,7 @@ void laplacian(std::span<const Vec<Dim>> x, const NeighborList& nl, const Weight
   for_each_index(targets, [&](Index i) {
     Vec<Dim> s = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
-      const Real r = (x[j] - x[i]).norm();
+      const Real r = nl.separation<Dim>(x[i], x[j]).norm();
       s += laplacian_pair_coefficient<Dim>(form, w, r, n0, lambda0) * (u[j] - u[i]);
     }
     out[i] = s;

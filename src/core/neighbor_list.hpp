@@ -2,6 +2,7 @@
 // Compressed (CSR) neighbour list and the neighbour-search interface.
 #pragma once
 
+#include "core/periodic_axes.hpp"
 #include "core/types.hpp"
 
 #include <span>
@@ -15,6 +16,15 @@ struct NeighborList {
   std::vector<std::size_t> offsets;  ///< size() + 1 entries
   std::vector<Index> indices;
   Real radius = 0;                   ///< search radius [m] the list was built for
+  PeriodicAxes periodic;             ///< the periodic axes the list was built with (none: open)
+
+  /// r_ij = x_j - x_i through the nearest periodic image (core/periodic_axes.hpp); the plain
+  /// difference when no axis is periodic. Every pair term takes its separation from here.
+  template <int Dim>
+  [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& xi, const Vec<Dim>& xj) const {
+    const Vec<Dim> d = xj - xi;
+    return periodic.any() ? periodic.minimum_image<Dim>(d) : d;
+  }
 
   [[nodiscard]] Index size() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size() - 1); }
   [[nodiscard]] std::span<const Index> operator[](Index i) const {
@@ -33,6 +43,9 @@ class NeighborSearch {
   virtual void build(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) = 0;
   /// All point indices j with |x_j - q| < radius, sorted, for the points of the last build().
   virtual void query(const Vec<Dim>& q, Real radius, std::vector<Index>& out) const = 0;
+  /// Periodic axes for the following builds and queries (distances through the nearest image; the
+  /// list records them). Searches that do not support them throw std::invalid_argument.
+  virtual void set_periodic(const PeriodicAxes& axes) = 0;
   [[nodiscard]] virtual const char* name() const = 0;
 };
 

@@ -16,7 +16,7 @@ namespace mpsfsi {
 template <int Dim, class Fn>
 inline void for_each_pair_within(std::span<const Vec<Dim>> x, const NeighborList& nl, Index i, Real re, Fn&& fn) {
   for (const Index j : nl[i]) {
-    const Vec<Dim> rij = x[j] - x[i];
+    const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
     const Real r2 = rij.squaredNorm();
     const Real r = std::sqrt(r2);
     if (r >= re || r2 == 0) continue;

@@ -17,7 +17,7 @@ void artificial_viscosity_acceleration(std::span<const Vec<Dim>> x, std::span<co
     Vec<Dim> a = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
       if (!fluid.contains(j)) continue;
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
       const Real approach = (u[j] - u[i]).dot(rij);

@@ -28,7 +28,7 @@ void extrapolate_excluded_pressure(std::span<const Vec<Dim>> x, const NeighborLi
       Real sw = 0, sp = 0;
       for (const Index j : nl[e]) {
         if (!has_ppe_pressure(roles[j])) continue;
-        const Vec<Dim> rje = x[e] - x[j];
+        const Vec<Dim> rje = nl.separation<Dim>(x[j], x[e]);
         const Real r2 = rje.squaredNorm();
         if (r2 >= re2 || !(r2 > 0)) continue;
         const Real wij = w.value(std::sqrt(r2));

@@ -18,7 +18,7 @@ Index apply_dynamic_stabilisation(std::span<Vec<Dim>> x, std::span<Vec<Dim>> u, 
     Vec<Dim> s = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
       if (solid && solid->partner(j)) continue;  // the pass over the solid below supplies it
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= d2 || !(r2 > 0)) continue;
       const Real r = std::sqrt(r2);

@@ -18,7 +18,7 @@ void neighborhood_statistics(std::span<const Vec<Dim>> x, const NeighborList& nl
     Vec<Dim> centroid = Vec<Dim>::Zero();
     bool fluid_nearby = false;
     for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 < rl2 && fluid.contains(j)) fluid_nearby = true;
       if (r2 >= re2) continue;

@@ -16,7 +16,7 @@ Index apply_particle_collision(std::span<Vec<Dim>> x, std::span<Vec<Dim>> u, con
       const bool partner_fluid = fluid.contains(j);
       if (!partner_fluid && !params.with_boundaries) continue;
       if (solid && solid->partner(j)) continue;  // the pass over the solid below supplies it
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= d2 || !(r2 > 0)) continue;
       const Real vn = (u[i] - u[j]).dot(rij);  // > 0: approaching

@@ -38,7 +38,7 @@ void assemble_ppe(std::span<const Vec<Dim>> x, const NeighborList& nl, std::span
     const Index i = out.particle_of_row[k];
     int c = 1;
     for (const Index j : nl[i])
-      if (is_ppe_unknown(roles[j]) && (x[j] - x[i]).squaredNorm() < re2) ++c;
+      if (is_ppe_unknown(roles[j]) && nl.separation<Dim>(x[i], x[j]).squaredNorm() < re2) ++c;
     row_start[k + 1] = c;
   });
   for (Index k = 0; k < rows; ++k) row_start[k + 1] += row_start[k];
@@ -64,7 +64,7 @@ void assemble_ppe(std::span<const Vec<Dim>> x, const NeighborList& nl, std::span
         diag_pos = pos++;
         col[diag_pos] = static_cast<int>(k);
       }
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2) continue;
       const Real a = laplacian_pair_coefficient<Dim>(terms.form, terms.weight, std::sqrt(r2), terms.n0, terms.lambda0);

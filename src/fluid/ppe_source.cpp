@@ -27,7 +27,7 @@ void velocity_divergence(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> 
     Real s = 0;
     for (const Index j : nl[i]) {
       if (boundary_row && !fluid.contains(j)) continue;
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
       s += (u[j] - u[i]).dot(rij) * w.value(std::sqrt(r2)) / r2;
@@ -45,7 +45,7 @@ void number_density_rate(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> 
     Real s = 0;
     for (const Index j : nl[i]) {
       if (boundary_row && !fluid.contains(j)) continue;
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
       const Real r = std::sqrt(r2);

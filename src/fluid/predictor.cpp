@@ -21,7 +21,7 @@ void predict_velocity(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> u, 
     Vec<Dim> s = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
       if (solid && solid->partner(j)) continue;  // the pass over the solid below supplies it
-      const Real r2 = (x[j] - x[i]).squaredNorm();
+      const Real r2 = nl.separation<Dim>(x[i], x[j]).squaredNorm();
       if (r2 >= re2) continue;
       s += laplacian_pair_coefficient<Dim>(lap.form, lap.weight, std::sqrt(r2), lap.n0, lap.lambda0) * (u[j] - u[i]);
     }

@@ -20,7 +20,7 @@ void pressure_gradient_acceleration(std::span<const Vec<Dim>> x, const NeighborL
   for_each_index(0, n, [&](Index i) {
     Real m = p[i];
     for (const Index j : nl[i])
-      if ((x[j] - x[i]).squaredNorm() < re2) m = std::min(m, p[j]);
+      if (nl.separation<Dim>(x[i], x[j]).squaredNorm() < re2) m = std::min(m, p[j]);
     p_hat[i] = m;
   });
 
@@ -39,14 +39,14 @@ void pressure_gradient_acceleration(std::span<const Vec<Dim>> x, const NeighborL
     bool touches_coupled = false;
     if (!terms.coupled.empty())
       for (const Index j : nl[i])
-        if (terms.coupled.contains(j) && (x[j] - x[i]).squaredNorm() < re2) {
+        if (terms.coupled.contains(j) && nl.separation<Dim>(x[i], x[j]).squaredNorm() < re2) {
           touches_coupled = true;
           break;
         }
     const bool corrected = !touches_coupled && terms.form == PressureGradientForm::Corrected && ok[i] != 0;
     Vec<Dim> s = Vec<Dim>::Zero();
     for (const Index j : nl[i]) {
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
       if (touches_coupled) {

@@ -45,7 +45,7 @@ struct SolidPairReaction {
     for (Index s = solid.begin; s < solid.end; ++s)
       for (const Index f : nl[s]) {
         if (!fluid.contains(f)) continue;
-        const Vec<Dim> rfs = x[s] - x[f];
+        const Vec<Dim> rfs = nl.separation<Dim>(x[f], x[s]);
         const Real r2 = rfs.squaredNorm();
         if (r2 < r2_max) pair(s, f, rfs, r2);
       }

@@ -35,7 +35,7 @@ void number_density_diffusion(std::span<const Vec<Dim>> x, const NeighborList& n
     Real s = 0;
     for (const Index j : nl[i]) {
       if (!fluid.contains(j) || roles[j] == PpeRole::Isolated) continue;
-      const Vec<Dim> rij = x[j] - x[i];
+      const Vec<Dim> rij = nl.separation<Dim>(x[i], x[j]);
       const Real r2 = rij.squaredNorm();
       if (r2 >= re2 || !(r2 > 0)) continue;
       s += (n[j] - n[i] - hydro.dot(rij)) * w_lap.value(std::sqrt(r2));

@@ -10,9 +10,8 @@
 namespace mpsfsi {
 
 template <int Dim>
-Vec<Dim> fluid_solid_pair_acceleration(const Vec<Dim>& x_f, const Vec<Dim>& x_s, Real p_f, Real p_s,
-                                       const CouplingForceTerms& terms) {
-  return pressure_pair_term<Dim>(x_f, x_s, p_f, p_s, -Real(Dim) / (terms.n0 * terms.density_kg_m3), terms.weight);
+Vec<Dim> fluid_solid_pair_acceleration(const Vec<Dim>& r_fs, Real p_f, Real p_s, const CouplingForceTerms& terms) {
+  return pressure_pair_term<Dim>(r_fs, p_f, p_s, -Real(Dim) / (terms.n0 * terms.density_kg_m3), terms.weight);
 }
 
 template <int Dim>
@@ -26,8 +25,10 @@ CouplingForceResult<Dim> apply_coupling_force(std::span<const Vec<Dim>> x, std::
   for (Index s = solid.begin; s < solid.end; ++s) {
     Vec<Dim> force = Vec<Dim>::Zero();
     for (const Index f : nl[s]) {
-      if (!fluid.contains(f) || (x[s] - x[f]).squaredNorm() >= re2) continue;
-      const Vec<Dim> a = fluid_solid_pair_acceleration<Dim>(x[f], x[s], p[f], p[s], terms);  // once per pair
+      if (!fluid.contains(f)) continue;
+      const Vec<Dim> r_fs = nl.separation<Dim>(x[f], x[s]);
+      if (r_fs.squaredNorm() >= re2) continue;
+      const Vec<Dim> a = fluid_solid_pair_acceleration<Dim>(r_fs, p[f], p[s], terms);  // once per pair
       fluid_accel[f] += a;
       result.fluid_acceleration_sum += a;
       force -= terms.fluid_mass_kg * a;
@@ -40,7 +41,8 @@ CouplingForceResult<Dim> apply_coupling_force(std::span<const Vec<Dim>> x, std::
 
 template <int Dim>
 Vec<Dim> fluid_pressure_force_on_body(std::span<const Vec<Dim>> x, std::span<const Real> p, Range fluid,
-                                      std::span<const Index> body, Real fluid_volume, const Weight& weight, Real n0) {
+                                      std::span<const Index> body, Real fluid_volume, const Weight& weight, Real n0,
+                                      const PeriodicAxes& periodic) {
   // The fluid and the body gathered (fluid first), one cell list over them.
   std::vector<Index> index;
   for (Index i = fluid.begin; i < fluid.end; ++i) index.push_back(i);
@@ -49,6 +51,7 @@ Vec<Dim> fluid_pressure_force_on_body(std::span<const Vec<Dim>> x, std::span<con
   std::vector<Vec<Dim>> xs(index.size());
   for (std::size_t m = 0; m < index.size(); ++m) xs[m] = x[index[m]];
   CellListSearch<Dim> search;
+  search.set_periodic(periodic);
   NeighborList nl;
   search.build(xs, weight.re, nl);
   const Real c = fluid_volume * Dim / n0;
@@ -56,13 +59,13 @@ Vec<Dim> fluid_pressure_force_on_body(std::span<const Vec<Dim>> x, std::span<con
     Vec<Dim> f = Vec<Dim>::Zero();
     const Real pf = p[index[m]];
     for (const Index q : nl[m])
-      if (q >= n_fluid) f += pressure_pair_term<Dim>(xs[m], xs[q], pf, p[index[q]], c, weight);  // on the body
+      if (q >= n_fluid) f += pressure_pair_term<Dim>(nl.separation<Dim>(xs[m], xs[q]), pf, p[index[q]], c, weight);  // on the body
     return f;
   });
 }
 
-template Vec<2> fluid_solid_pair_acceleration<2>(const Vec<2>&, const Vec<2>&, Real, Real, const CouplingForceTerms&);
-template Vec<3> fluid_solid_pair_acceleration<3>(const Vec<3>&, const Vec<3>&, Real, Real, const CouplingForceTerms&);
+template Vec<2> fluid_solid_pair_acceleration<2>(const Vec<2>&, Real, Real, const CouplingForceTerms&);
+template Vec<3> fluid_solid_pair_acceleration<3>(const Vec<3>&, Real, Real, const CouplingForceTerms&);
 template CouplingForceResult<2> apply_coupling_force<2>(std::span<const Vec<2>>, std::span<const Real>, const NeighborList&,
                                                      Range, Range, const CouplingForceTerms&, std::span<Vec<2>>,
                                                      std::span<Vec<2>>);
@@ -70,8 +73,8 @@ template CouplingForceResult<3> apply_coupling_force<3>(std::span<const Vec<3>>,
                                                      Range, Range, const CouplingForceTerms&, std::span<Vec<3>>,
                                                      std::span<Vec<3>>);
 template Vec<2> fluid_pressure_force_on_body<2>(std::span<const Vec<2>>, std::span<const Real>, Range,
-                                                std::span<const Index>, Real, const Weight&, Real);
+                                                std::span<const Index>, Real, const Weight&, Real, const PeriodicAxes&);
 template Vec<3> fluid_pressure_force_on_body<3>(std::span<const Vec<3>>, std::span<const Real>, Range,
-                                                std::span<const Index>, Real, const Weight&, Real);
+                                                std::span<const Index>, Real, const Weight&, Real, const PeriodicAxes&);
 
 }  // namespace mpsfsi

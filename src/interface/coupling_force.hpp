@@ -32,10 +32,9 @@ namespace mpsfsi {
 /// zero outside re or at r = 0. The coupling's a_{f<-s} is this with c = -d/(n0 rho_f); the force
 /// probe's force on the body (fluid_pressure_force_on_body) with c = V_f d/n0, V_f = l0^d. Both call
 /// it, so a pair rounds the same way wherever it is summed.
+/// r: the separation x_b - x_a (through the nearest periodic image: NeighborList::separation).
 template <int Dim>
-[[nodiscard]] inline Vec<Dim> pressure_pair_term(const Vec<Dim>& x_a, const Vec<Dim>& x_b, Real p_a, Real p_b, Real c,
-                                                 const Weight& weight) {
-  const Vec<Dim> r = x_b - x_a;
+[[nodiscard]] inline Vec<Dim> pressure_pair_term(const Vec<Dim>& r, Real p_a, Real p_b, Real c, const Weight& weight) {
   const Real r2 = r.squaredNorm();
   if (r2 >= weight.re * weight.re || !(r2 > 0)) return Vec<Dim>::Zero();
   return (c * (p_a + p_b) * weight.value(std::sqrt(r2)) / r2) * r;
@@ -48,11 +47,12 @@ struct CouplingForceTerms {
   Real fluid_mass_kg = 0;     ///< m_f = rho l0^d (2D: per metre of span)
 };
 
-/// a_{f<-s} of one pair (zero outside re or at r = 0): pressure_pair_term with c = -d/(n0 rho_f).
+/// a_{f<-s} of one pair (zero outside re or at r = 0): pressure_pair_term with c = -d/(n0 rho_f),
+/// r_fs = x_s - x_f (NeighborList::separation).
 /// F_{s<-f} = -m_f times this value.
 template <int Dim>
-[[nodiscard]] Vec<Dim> fluid_solid_pair_acceleration(const Vec<Dim>& x_f, const Vec<Dim>& x_s, Real p_f, Real p_s,
-                                                     const CouplingForceTerms& terms);
+[[nodiscard]] Vec<Dim> fluid_solid_pair_acceleration(const Vec<Dim>& r_fs, Real p_f, Real p_s,
+                                                    const CouplingForceTerms& terms);
 
 template <int Dim>
 struct CouplingForceResult {
@@ -80,6 +80,6 @@ CouplingForceResult<Dim> apply_coupling_force(std::span<const Vec<Dim>> x, std::
 template <int Dim>
 [[nodiscard]] Vec<Dim> fluid_pressure_force_on_body(std::span<const Vec<Dim>> x, std::span<const Real> p, Range fluid,
                                                     std::span<const Index> body, Real fluid_volume, const Weight& weight,
-                                                    Real n0);
+                                                    Real n0, const PeriodicAxes& periodic = {});
 
 }  // namespace mpsfsi

@@ -70,12 +70,15 @@ Kind particle_kind(BodyKind k) {
 }
 
 template <int Dim>
-BoundaryLayers<Dim> box_layers(const Vec<Dim>& lo, const Vec<Dim>& hi, Real l0, int wall_layers) {
-  // Outer `wall_layers` lattice layers of a solid rigid box are walls, the rest dummies.
+BoundaryLayers<Dim> box_layers(const Vec<Dim>& lo, const Vec<Dim>& hi, Real l0, int wall_layers,
+                               std::array<bool, 3> through) {
+  // Outer `wall_layers` lattice layers of a solid rigid box are walls, the rest dummies; along a
+  // periodic axis (`through`) the box continues into its image: no face there.
   BoundaryLayers<Dim> out;
   for (const auto& p : fill_box<Dim>(lo, hi, l0)) {
     Real depth = std::numeric_limits<Real>::infinity();
-    for (int d = 0; d < Dim; ++d) depth = std::min({depth, p[d] - lo[d], hi[d] - p[d]});
+    for (int d = 0; d < Dim; ++d)
+      if (!through[static_cast<std::size_t>(d)]) depth = std::min({depth, p[d] - lo[d], hi[d] - p[d]});
     (depth < wall_layers * l0 ? out.wall : out.dummy).push_back(p);
   }
   return out;
@@ -86,6 +89,8 @@ BoundaryLayers<Dim> box_layers(const Vec<Dim>& lo, const Vec<Dim>& hi, Real l0, 
 template <int Dim>
 void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
   const Real l0 = scene.particle_spacing_m;
+  const PeriodicAxes periodic = periodic_axes(scene);
+  const std::array<bool, 3> through{periodic.on(0), periodic.on(1), periodic.on(2)};
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const BodySpec& body = scene.bodies[b];
     const ShapeSpec& s = body.shape;
@@ -96,9 +101,9 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
       BoundaryLayers<Dim> layers;
       switch (s.type) {
         case ShapeSpec::Type::Tank:
-          layers = tank_layers<Dim>(lo, hi, l0, s.wall_layers, s.dummy_layers, s.open_top);
+          layers = tank_layers<Dim>(lo, hi, l0, s.wall_layers, s.dummy_layers, s.open_top, through);
           break;
-        case ShapeSpec::Type::Box: layers = box_layers<Dim>(lo, hi, l0, s.wall_layers); break;
+        case ShapeSpec::Type::Box: layers = box_layers<Dim>(lo, hi, l0, s.wall_layers, through); break;
         case ShapeSpec::Type::Wedge:
           throw std::invalid_argument("body '" + body.name + "': shape \"wedge\" is for solid and fluid bodies "
                                       "(a rigid wedge is a solid body with motion = \"prescribed\")");

@@ -33,6 +33,7 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
   }
   // The parser filled in gravity and the weight function: SolidSpec is complete.
   auto solid = std::make_unique<ElasticSolid<Dim>>(particles, scene.solid, materials, scene.particle_spacing_m);
+  solid->set_periodic(periodic_axes(scene));
   solid->initialize();
   auto body_index = [&](const std::string& name) {
     for (std::size_t b = 0; b < scene.bodies.size(); ++b)

@@ -18,7 +18,8 @@ ProbeSampler<Dim>::ProbeSampler(const Scene& scene) {
     if (!p.body.empty() && body < 0)
       throw std::invalid_argument("probe '" + p.name + "': no body named '" + p.body + "'");
     const bool solid_body = body >= 0 && scene.bodies[static_cast<std::size_t>(body)].kind == BodyKind::Solid;
-    kinds_.push_back(make_probe_kind<Dim>(ProbeSetup<Dim>{scene, p, to_vec<Dim>(p.position_m), r, body, solid_body}));
+    kinds_.push_back(make_probe_kind<Dim>(
+        ProbeSetup<Dim>{scene, p, to_vec<Dim>(p.position_m), r, body, solid_body, periodic_axes(scene)}));
   }
 }
 

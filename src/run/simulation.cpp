@@ -40,6 +40,7 @@ class Simulation {
         probe_schedule_(scene.end_time_s, scene.output.probe_interval_s, true),
         checkpoint_schedule_(scene.end_time_s, scene.output.checkpoint_interval_s) {
     build_particles<Dim>(scene_, particles_);
+    search_.set_periodic(periodic_);  // every neighbour list of the run: pairs through the nearest image
     probes_ = ProbeSampler<Dim>(scene_);  // rejects unknown probe kinds, before any model is built
     models_ = make_run_models<Dim>(scene_, particles_, search_, probes_);
     models_.push_back(std::make_unique<StepRetryModel<Dim>>(scene_.time_step));  // last: its summary section too
@@ -166,6 +167,12 @@ class Simulation {
   /// only advances time: no physics is run that the scene does not declare.
   void advance(Real dt, StepContext<Dim>& ctx) {
     for (auto& m : models_) m->advance(dt, ctx);
+    if (periodic_.any()) {
+      // A particle that left through a periodic face comes back through the other (every pair term
+      // already took the nearest image; this keeps the coordinates in the box).
+      auto x = particles_[particles_.position];
+      for_each_index(0, particles_.size(), [&](Index i) { x[i] = periodic_.wrap<Dim>(x[i]); });
+    }
     clock_.time_s = schedule_.advance(clock_.time_s, dt);
     ++clock_.steps;
     stats_.record_step(dt);
@@ -255,6 +262,7 @@ class Simulation {
   RunOptions options_;
   ParticleSystem<Dim> particles_;
   CellListSearch<Dim> search_;
+  PeriodicAxes periodic_ = periodic_axes(scene_);
   ProbeSampler<Dim> probes_;
   RunModels<Dim> models_;  ///< fluid, solid, coupling, probes, step retry (run_models.hpp)
   StepRetryModel<Dim>* retry_ = nullptr;  ///< the last of models_

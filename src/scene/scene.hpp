@@ -4,6 +4,7 @@
 // works on these plain structs.
 #pragma once
 
+#include "core/periodic_axes.hpp"
 #include "core/types.hpp"
 #include "core/weight.hpp"
 #include "fluid/fluid_params.hpp"
@@ -259,6 +260,7 @@ struct Scene {
   Point gravity_m_s2{};
   Point domain_min_m{};
   Point domain_max_m{};
+  std::vector<std::string> domain_periodic;  ///< periodic axes ("x", "y", "z"): the domain repeats along them
   TimeStepSpec time_step;
   MpsSpec mps;
   std::optional<FluidSpec> fluid;
@@ -275,6 +277,18 @@ struct Scene {
 
   friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+/// The domain's periodic axes (core/periodic_axes.hpp): period = max_m - min_m along each axis
+/// listed in domain.periodic.
+inline PeriodicAxes periodic_axes(const Scene& s) {
+  PeriodicAxes a;
+  for (const std::string& name : s.domain_periodic) {
+    const auto d = static_cast<std::size_t>(name == "x" ? 0 : name == "y" ? 1 : 2);
+    a.period[d] = s.domain_max_m[d] - s.domain_min_m[d];
+    a.lo[d] = s.domain_min_m[d];
+  }
+  return a;
+}
 
 /// The same scene apart from where it came from: no file label, no source lines, no resolved text.
 /// Two parses of one scene written differently (e.g. a file and its resolved TOML) compare equal.

@@ -129,6 +129,7 @@ class Parser {
   std::map<std::string, std::string> overrides_;  // key path set or created by an override -> override text
   int dim_ = 2;
   Real l0_ = 0;
+  PeriodicAxes periodic_axes_;  ///< the scene's, once the domain is read
   std::vector<const toml::table*> body_tables_;
   std::vector<const toml::table*> probe_tables_;
   std::vector<const toml::table*> constraint_tables_;
@@ -203,7 +204,7 @@ class Parser {
   std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) const;
 
   // ---- whole-scene checks ----
-  void check_scene(const Scene& scene, const toml::table& root) const;
+  void check_scene(const Scene& scene, const toml::table& root);
   void check_material_laws(const Scene& scene, const toml::table& root) const;
   void check_solid_regions(const Scene& scene) const;
   Box occupied_box(const BodySpec& b) const;
@@ -260,6 +261,23 @@ KeyValue Parser::read_value(const KeySpec<S>& k, const toml::node& n, const std:
       if (const auto* s = n.as_string())
         if (std::find(k.choices.begin(), k.choices.end(), s->get()) != k.choices.end()) return s->get();
       fail_value(n, path, expected);
+    case ValueType::ChoiceList: {
+      const auto* a = n.as_array();
+      if (!a) fail_value(n, path, expected);
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::node& e = *a->get(i);
+        const auto* s = e.as_string();
+        const std::string epath = path + "[" + std::to_string(i) + "]";
+        if (!s || std::find(k.choices.begin(), k.choices.end(), s->get()) == k.choices.end())
+          fail_at(locate(e.source(), path), path, epath + " = " + show(e) + ": expected " + expected, expected);
+        if (std::find(names.begin(), names.end(), s->get()) != names.end())
+          fail_at(locate(e.source(), path), path, epath + " = " + show(e) + ": listed twice; expected " + expected,
+                  expected);
+        names.push_back(s->get());
+      }
+      return names;
+    }
     case ValueType::Vector:
     case ValueType::PointList: {
       const int comps = k.components > 0 ? k.components : dim_;
@@ -702,6 +720,7 @@ Box Parser::occupied_box(const BodySpec& b) const {
     // open top adds nothing above.
     const Real t = (b.shape.wall_layers + b.shape.dummy_layers) * l0_;
     for (int a = 0; a < dim_; ++a) {
+      if (periodic_axes_.on(a)) continue;  // a periodic axis: the tank continues through it, no walls
       box.lo[a] -= t;
       if (!(b.shape.open_top && a == dim_ - 1)) box.hi[a] += t;
     }
@@ -798,7 +817,8 @@ void Parser::check_material_laws(const Scene& scene, const toml::table& root) co
   }
 }
 
-void Parser::check_scene(const Scene& scene, const toml::table& root) const {
+void Parser::check_scene(const Scene& scene, const toml::table& root) {
+  periodic_axes_ = periodic_axes(scene);
   const int dim = dim_;
   const Real eps = 1e-9 * l0_;
   const auto& dom_t = *root.get_as<toml::table>("domain");
@@ -807,6 +827,40 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) const {
       const std::string e = "every component > domain.min_m = " + point_text(scene.domain_min_m, dim);
       fail(node_or_table(dom_t, "max_m"), "domain.max_m",
            "domain.max_m = " + point_text(scene.domain_max_m, dim) + ": expected " + e, e);
+    }
+  }
+  // Periodic axes: an axis of the scene, the period a whole number of l0 (so that the lattice
+  // continues across the face) holding twice the largest influence radius plus a skin of one l0.
+  for (const std::string& name : scene.domain_periodic) {
+    const int a = name == "x" ? 0 : name == "y" ? 1 : 2;
+    const Real period = scene.domain_max_m[a] - scene.domain_min_m[a];
+    const Real re_l0 = std::max({scene.mps.re_number_density_l0, scene.mps.re_gradient_l0, scene.mps.re_laplacian_l0,
+                                 scene.solid.influence_radius_l0});
+    std::string problem;
+    if (a >= dim) {
+      problem = "the scene is " + std::to_string(dim) + "D: it has no axis \"" + name + "\"";
+    } else if (std::abs(period / l0_ - std::round(period / l0_)) > 1e-6 * period / l0_) {
+      problem = "the period along " + name + ", domain.max_m - domain.min_m = " + format_toml_value(KeyValue{period}) +
+                " m, is not a whole number of particle spacings (l0 = " + format_toml_value(KeyValue{l0_}) + " m)";
+    } else if (scene.gravity_m_s2[static_cast<std::size_t>(a)] != 0) {
+      problem = "gravity has a component along " + name +
+                " (a particle wrapping round would jump in potential energy); expected gravity across the periodic axes";
+    } else if (period < 2 * (re_l0 + 1) * l0_ - eps) {
+      problem = "the period along " + name + ", " + format_toml_value(KeyValue{period}) +
+                " m, is shorter than 2 (re + 1) l0 = " + [](Real v) {
+                  std::ostringstream o;
+                  o.precision(6);
+                  o << v;
+                  return o.str();
+                }(2 * (re_l0 + 1) * l0_) +
+                " m (re = " + format_toml_value(KeyValue{re_l0}) +
+                " l0, the largest influence radius): a particle would meet two images of a neighbour";
+    }
+    if (!problem.empty()) {
+      const std::string e = "periodic axes of the scene whose period is a whole number of l0, >= 2 (re + 1) l0";
+      fail(node_or_table(dom_t, "periodic"), "domain.periodic",
+           "domain.periodic = " + format_toml_value(KeyValue{scene.domain_periodic}) + ": " + problem + "; expected " + e,
+           e);
     }
   }
   const Box domain{scene.domain_min_m, scene.domain_max_m};

@@ -42,6 +42,11 @@ TableSchema<Scene> domain_keys() {
               vector<S>("min_m", &S::domain_min_m, "m", "Lower corner of the domain.").require(),
               vector<S>("max_m", &S::domain_max_m, "m", "Upper corner of the domain (> min_m in every component).")
                   .require(),
+              choice_list<S>("periodic", &S::domain_periodic, {"x", "y", "z"},
+                             "Axes along which the domain repeats, its length max_m - min_m the period (a whole "
+                             "number of l0, at least 2 (re + 1) l0 for the largest influence radius re): a particle "
+                             "leaving through one face comes back through the other, pairs interact through the "
+                             "nearest image. [] (none) by default."),
           }};
 }
 
@@ -625,6 +630,7 @@ std::string describe_expected(ValueType type, const std::string& unit, const Num
     case ValueType::PointList:
       return "an array of at least " + std::to_string(min_points) + " points, each an array of " + count(components) +
              " numbers" + u;
+    case ValueType::ChoiceList: return "an array of distinct strings, each one of " + join_choices(true);
   }
   return {};
 }
@@ -692,6 +698,11 @@ std::string format_toml_value(const KeyValue& value) {
       for (std::size_t i = 0; i < pts.size(); ++i) s += (i ? ", " : "") + toml_reals(pts[i]);
       return s + "]";
     }
+    std::string operator()(const std::vector<std::string>& names) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + toml_string(names[i]);
+      return s + "]";
+    }
   };
   return std::visit(Visitor{}, value);
 }
@@ -710,6 +721,7 @@ std::string type_name(ValueType t, int components) {
     case ValueType::PointList:
       return components > 0 ? "array of points (" + std::to_string(components) + " numbers each)"
                             : "array of vectors";
+    case ValueType::ChoiceList: return "array of strings (choices)";
   }
   return {};
 }
@@ -740,7 +752,8 @@ void markdown_rows(std::ostringstream& out, const TableSchema<S>& table, const s
         }
         break;
       }
-      case ValueType::Choice: allowed = describe_expected(k, 0); break;
+      case ValueType::Choice:
+      case ValueType::ChoiceList: allowed = describe_expected(k, 0); break;
       case ValueType::String: allowed = "non-empty"; break;
       case ValueType::PointList: allowed = "at least " + std::to_string(k.min_points) + " points"; break;
       case ValueType::Boolean:

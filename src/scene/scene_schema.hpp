@@ -44,12 +44,14 @@ enum class ValueType {
   Choice,     ///< one string out of a fixed list
   Vector,     ///< array of numbers: `components` of them, or the scene dimension when 0
   PointList,  ///< array of points, each an array of `components` (0: dimension) numbers
+  ChoiceList, ///< array of distinct strings, each one of a fixed list (may be empty)
 };
 
 // NumberRange and the bounds:: constructors: core/number_range.hpp.
 
 /// A key's value in neutral form (no TOML types). Choices are held as their string.
-using KeyValue = std::variant<bool, std::int64_t, Real, std::string, std::vector<Real>, std::vector<std::vector<Real>>>;
+using KeyValue = std::variant<bool, std::int64_t, Real, std::string, std::vector<Real>, std::vector<std::vector<Real>>,
+                              std::vector<std::string>>;
 
 /// "This key applies only when key `key` of the same table has one of `values`" (e.g. min_m only
 /// for shape = box or tank). Outside that condition the key is an error if given and is not written.
@@ -248,6 +250,16 @@ KeySpec<S> choice(std::string name, Ref ref, std::vector<std::pair<std::string, 
       if (o.second == std::invoke(ref, s)) return KeyValue{o.first};
     return KeyValue{std::string("?")};
   };
+  return k;
+}
+
+/// A list of distinct names out of `names`, bound to a std::vector<std::string> member.
+template <class S, class Ref>
+KeySpec<S> choice_list(std::string name, Ref ref, std::vector<std::string> names, std::string doc) {
+  auto k = custom<S>(std::move(name), ValueType::ChoiceList, "", std::move(doc));
+  k.choices = std::move(names);
+  k.set = [ref](S& s, const KeyValue& v) { std::invoke(ref, s) = std::get<std::vector<std::string>>(v); };
+  k.get = [ref](const S& s, int) { return KeyValue{std::invoke(ref, s)}; };
   return k;
 }
 

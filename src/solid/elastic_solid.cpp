@@ -86,7 +86,7 @@ template <int Dim>
 void ElasticSolid<Dim>::build_local_data() {
   const Range s = ps_.range(Kind::Solid);
   const Weight w{params_.weight, params_.influence_radius_l0 * l0_};
-  ref_ = build_solid_reference<Dim>(ps_[reference_position_], ps_[ps_.body], ps_[ps_.id], s, l0_, w);
+  ref_ = build_solid_reference<Dim>(ps_[reference_position_], ps_[ps_.body], ps_[ps_.id], s, l0_, w, 1e-6, periodic_);
   const Index n = s.size();
   model_.resize(n);
   inv_mass_.resize(n);
@@ -231,7 +231,7 @@ void ElasticSolid<Dim>::compute_internal_forces() {
   const Real V = ref_.volume_m3;
   // F_i, then M_i = V P_i A_i^-1 (per particle).
   for_each_index(0, n, [&](Index k) {
-    const MatD F = reference_gradient<Dim>(ref_, x, k);
+    const MatD F = position_gradient<Dim>(ref_, x, k);
     F_[k] = F;
     M_[k] = internal_force_factor<Dim>(first_piola<Dim>(model_[k], F), ref_.A_inv[k], V);
   });
@@ -248,7 +248,7 @@ void ElasticSolid<Dim>::compute_internal_forces() {
       const VecD& Xij = ref_.X_ij[p];
       const Real om = ref_.omega[p];
       f += internal_pair_force<Dim>(Mi, M_[m], Xij, om);
-      if (hourglass) f += hourglass_pair_force<Dim>(Fi, F_[m], kVi, kappa_volume_[m], Xij, x[b + m] - xi, om);
+      if (hourglass) f += hourglass_pair_force<Dim>(Fi, F_[m], kVi, kappa_volume_[m], Xij, ref_.separation(xi, x[b + m]), om);
     }
     internal_force_[k] = f;
   });
@@ -395,8 +395,8 @@ void ElasticSolid<Dim>::update_output_fields() {
   auto w = ps_[spin_];
   for_each_index(0, N, [&](Index k) {
     const Index i = b + k;
-    const MatD F = reference_gradient<Dim>(ref_, x, k);
-    u[i] = x[i] - X[i];
+    const MatD F = position_gradient<Dim>(ref_, x, k);
+    u[i] = ref_.separation(X[i], x[i]);
     E[i] = green_lagrange_strain<Dim>(F);
     sigma[i] = cauchy_stress<Dim>(model_[k], F);
     if constexpr (Dim == 2) {
@@ -430,12 +430,12 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
     p.template head<Dim>() = m * v[i];
     a.template segment<3>(Dim) = r.cross(p);
     a[Dim + 3] = 0.5 * m * v[i].squaredNorm();
-    const MatD F = reference_gradient<Dim>(ref_, x, k);
+    const MatD F = position_gradient<Dim>(ref_, x, k);
     a[Dim + 4] = V * energy_density<Dim>(model_[k], F);
     if (kappa_volume_[k] > 0) {
       Real s = 0;
       for (std::size_t q = ref_.offsets[k]; q < ref_.offsets[k + 1]; ++q)
-        s += ref_.omega[q] * hourglass_error<Dim>(F, ref_.X_ij[q], x[b + ref_.neighbors[q]] - x[i]).squaredNorm();
+        s += ref_.omega[q] * hourglass_error<Dim>(F, ref_.X_ij[q], ref_.separation(x[i], x[b + ref_.neighbors[q]])).squaredNorm();
       a[Dim + 5] = 0.5 * kappa_volume_[k] * s;
     }
     a[Dim + 6] = -m * g.dot(x[i]);

@@ -88,6 +88,10 @@ class ElasticSolid {
   ElasticSolid(ParticleSystem<Dim>& particles, SolidParams params, std::vector<std::optional<SolidMaterial>> materials,
                Real l0);
 
+  /// Periodic axes of the domain (core/periodic_axes.hpp): bonds across a periodic face link the
+  /// nearest images. Call before initialize().
+  void set_periodic(const PeriodicAxes& axes) { periodic_ = axes; }
+
   /// The current positions of the solid particles become the reference configuration X (t = 0).
   /// Call once, with kinds sorted, after every solid particle was added (solid particles added later
   /// are not supported; reordering is).
@@ -201,6 +205,7 @@ class ElasticSolid {
   Real load_ramp_s_ = 0;  ///< every load shares one ramp time
 
   SolidReference<Dim> ref_;
+  PeriodicAxes periodic_;
   // per local particle (k = i - solid.begin)
   std::vector<MaterialModel> model_;  ///< the law of the particle's body, prepared (a copy of models_[body])
   std::vector<Real> inv_mass_, kappa_volume_, work_;

@@ -17,8 +17,9 @@ namespace mpsfsi {
 template <int Dim>
 SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span<const std::int32_t> body,
                                           std::span<const std::int32_t> ids, Range solid, Real l0,
-                                          const Weight& weight, Real min_rcond) {
+                                          const Weight& weight, Real min_rcond, const PeriodicAxes& periodic) {
   SolidReference<Dim> ref;
+  ref.periodic = periodic;
   ref.solid = solid;
   ref.volume_m3 = particle_volume<Dim>(l0);
   const Index n = solid.size();
@@ -32,6 +33,7 @@ SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span
   const std::span<const Vec<Dim>> Xs = X.subspan(solid.begin, n);
   NeighborList nl;
   CellListSearch<Dim> search;
+  search.set_periodic(periodic);
   search.build(Xs, weight.re, nl);
   for (Index k = 0; k < n; ++k) {
     std::size_t c = 0;
@@ -48,7 +50,7 @@ SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span
     Real wsum = 0;
     for (const Index m : nl[k]) {
       if (body[solid.begin + m] != body[solid.begin + k]) continue;
-      const Vec<Dim> Xij = Xs[m] - Xs[k];
+      const Vec<Dim> Xij = nl.separation<Dim>(Xs[k], Xs[m]);
       const Real r2 = Xij.squaredNorm();
       const Real w = weight.value(std::sqrt(r2));
       const Real om = r2 > 0 ? w / r2 : 0.0;
@@ -80,8 +82,8 @@ SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span
 }
 
 template SolidReference<2> build_solid_reference<2>(std::span<const Vec<2>>, std::span<const std::int32_t>,
-                                                    std::span<const std::int32_t>, Range, Real, const Weight&, Real);
+                                                    std::span<const std::int32_t>, Range, Real, const Weight&, Real, const PeriodicAxes&);
 template SolidReference<3> build_solid_reference<3>(std::span<const Vec<3>>, std::span<const std::int32_t>,
-                                                    std::span<const std::int32_t>, Range, Real, const Weight&, Real);
+                                                    std::span<const std::int32_t>, Range, Real, const Weight&, Real, const PeriodicAxes&);
 
 }  // namespace mpsfsi

@@ -14,6 +14,7 @@
 // bitwise, which makes the pair forces exactly antisymmetric.
 #pragma once
 
+#include "core/periodic_axes.hpp"
 #include "core/types.hpp"
 #include "core/weight.hpp"
 
@@ -34,6 +35,13 @@ struct SolidReference {
   std::vector<Mat<Dim>> A_inv;       ///< A_i^-1 [m^0: A is sum omega X X, dimensionless]
   std::vector<Real> weight_sum;      ///< n0_i = sum_j w_ij (reference number density of i)
   Real volume_m3 = 0;                ///< V_i = l0^d (per metre of span in 2D: m^2)
+  PeriodicAxes periodic;             ///< periodic axes of the domain: bonds through the nearest image
+
+  /// x_j - x_i of a bond (positions only), through the nearest periodic image.
+  [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& xi, const Vec<Dim>& xj) const {
+    const Vec<Dim> d = xj - xi;
+    return periodic.any() ? periodic.minimum_image<Dim>(d) : d;
+  }
 
   [[nodiscard]] Index size() const { return solid.size(); }
   [[nodiscard]] std::size_t pair_count() const { return neighbors.size(); }
@@ -48,6 +56,7 @@ struct SolidReference {
 template <int Dim>
 SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span<const std::int32_t> body,
                                           std::span<const std::int32_t> ids, Range solid, Real l0,
-                                          const Weight& weight, Real min_rcond = 1e-6);
+                                          const Weight& weight, Real min_rcond = 1e-6,
+                                          const PeriodicAxes& periodic = {});
 
 }  // namespace mpsfsi

@@ -229,3 +229,27 @@ set_tests_properties(validation.stability_coarse PROPERTIES LABELS validation TI
 add_test(NAME validation.stability_verdicts
          COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/stability.py --self-test)
 set_tests_properties(validation.stability_verdicts PROPERTIES LABELS "unit;validation" TIMEOUT 60)
+
+# Periodic boundaries (issue 17): a 2D section run as a thin 3D slab, periodic across it, must
+# reproduce the 2D result at the same l0 (only the kernel's dimension differs).
+# - The dam break (tests/validation/dam_break_periodic_slab.toml, 8 l0 = 64 mm thick, 5 184 fluid
+#   particles, T <= 3): RMS(Z_slab - Z_2D) <= 0.05 in Z, 1.7 % of the 3 L the front travels and a
+#   quarter of the spread between the experiments (Martin & Moyce's two column sizes differ by
+#   0.2 in Z at T = 2.5). Measured 0.038 (the slab 0.026 behind on average). About 1 min.
+# - The oscillating plate (tests/validation/oscillating_plate_periodic_slab.toml, H/l0 = 5, 8 l0
+#   thick): the period within 2 % of the 2D plane-strain run. Bonds that failed across the periodic
+#   face would leave a free-sided plate that bends as a beam, 8.2 % shorter in period
+#   (sqrt(1 - nu^2), nu = 0.3975): the band is a quarter of that. Measured +1.0 %. About 1 min.
+add_test(NAME validation.periodic_slab_dam_break
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_dam_break.py
+                 --binary $<TARGET_FILE:mpsfsi_app> --scene ${PROJECT_SOURCE_DIR}/tests/validation/dam_break_periodic_slab.toml
+                 --out ${CMAKE_BINARY_DIR}/validation/periodic_slab_dam_break --threads 1 --compare-2d
+                 --tolerance-2d 0.05 --experiment-band report ${mpsfsi_plot_arg})
+set_tests_properties(validation.periodic_slab_dam_break PROPERTIES LABELS validation TIMEOUT 600)
+add_test(NAME validation.periodic_slab_oscillating_plate
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_oscillating_plate.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --scene ${PROJECT_SOURCE_DIR}/tests/validation/oscillating_plate_periodic_slab.toml
+                 --out ${CMAKE_BINARY_DIR}/validation/periodic_slab_oscillating_plate --threads 1 --h-over-l0 5
+                 --compare-2d 0.02 ${mpsfsi_plot_arg})
+set_tests_properties(validation.periodic_slab_oscillating_plate PROPERTIES LABELS validation TIMEOUT 600)

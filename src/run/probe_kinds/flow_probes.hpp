@@ -33,22 +33,31 @@ class VelocityProbe final : public ProbeKind<Dim> {
   }
 };
 
-/// front_x: largest x of the fluid particles whose height (y in 2D, z in 3D) is within radius_m of
-/// the probe's: a surge front; 0 with no fluid in the band [m].
+/// front_x: largest x of the fluid particles whose height (the coordinate along gravity: y or z,
+/// the last axis when there is none) is within radius_m of the probe's: a surge front; 0 with no
+/// fluid in the band [m].
 template <int Dim>
 class FrontXProbe final : public ProbeKind<Dim> {
  public:
-  explicit FrontXProbe(const ProbeSetup<Dim>& s) : ProbeKind<Dim>(s, "m") {}
+  explicit FrontXProbe(const ProbeSetup<Dim>& s) : ProbeKind<Dim>(s, "m") {
+    for (int a = 1; a < Dim; ++a)
+      if (std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(a)]) >
+          std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(up_)]))
+        up_ = a;
+  }
   void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
     const auto x = ps[ps.position];
     const Range fluid = ps.range(Kind::Fluid);
-    const int up = Dim - 1;
+    const int up = up_;
     const Real lowest = -std::numeric_limits<Real>::infinity();
     const Real front = reduce_max(fluid.begin, fluid.end, [&](Index i) {
       return std::abs(x[i][up] - this->position_[up]) < this->radius_ ? x[i][0] : lowest;
     });
     out.push_back(std::isfinite(front) ? front : 0.0);
   }
+
+ private:
+  int up_ = Dim - 1;  ///< the height axis
 };
 
 }  // namespace mpsfsi::probe_kinds

@@ -28,7 +28,7 @@ class BodyForce {
       : body_(s.body), solid_body_(s.solid_body), mirror_x_(s.spec.mirror == "x"),
         volume_(particle_volume<Dim>(s.scene.particle_spacing_m)),
         weight_{s.scene.mps.weight, s.scene.mps.re_gradient_l0 * s.scene.particle_spacing_m},
-        n0_(lattice_reference_density<Dim>(s.scene.particle_spacing_m, weight_).n0) {}
+        n0_(lattice_reference_density<Dim>(s.scene.particle_spacing_m, weight_).n0), periodic_(s.periodic) {}
   void bind(const ParticleSystem<Dim>& ps) {
     external_force_ = solid_body_ && ps.fields().find("solid_external_force") >= 0
                           ? ps.fields().template handle<Vec<Dim>>("solid_external_force")
@@ -49,7 +49,8 @@ class BodyForce {
     std::vector<Index> particles;  // the body's (wall, dummy or solid)
     for (Index i = 0; i < ps.size(); ++i)
       if (!fluid.contains(i) && b[i] == body_) particles.push_back(i);
-    return fluid_pressure_force_on_body<Dim>(ps[ps.position], ps[ps.pressure], fluid, particles, volume_, weight_, n0_);
+    return fluid_pressure_force_on_body<Dim>(ps[ps.position], ps[ps.pressure], fluid, particles, volume_, weight_, n0_,
+                                             periodic_);
   }
   [[nodiscard]] Vec<Dim> mirrored(Vec<Dim> f) const {
     if (mirror_x_) {
@@ -65,6 +66,7 @@ class BodyForce {
   Real volume_ = 0;  ///< V_i = l0^d
   Weight weight_;    ///< gradient kernel of the scene
   Real n0_ = 1;      ///< its lattice n0
+  PeriodicAxes periodic_;  ///< the pairs through the nearest periodic image
   FieldHandle<Vec<Dim>> external_force_;  ///< F_C of a solid body (valid with the solid model)
 };
 

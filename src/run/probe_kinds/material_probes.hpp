@@ -23,7 +23,7 @@ class MaterialPointProbe : public ProbeKind<Dim> {
 
  protected:
   MaterialPointProbe(const ProbeSetup<Dim>& s, std::string unit, bool per_component = false)
-      : ProbeKind<Dim>(s, std::move(unit), per_component), point_(s.position, s.radius, s.body) {}
+      : ProbeKind<Dim>(s, std::move(unit), per_component), point_(s.position, s.radius, s.body, s.periodic) {}
   MaterialPoint<Dim> point_;
 };
 

@@ -67,7 +67,7 @@ template <int Dim>
 class AttachedPressureProbe final : public ProbeKind<Dim> {
  public:
   explicit AttachedPressureProbe(const ProbeSetup<Dim>& s)
-      : ProbeKind<Dim>(s, "Pa"), point_(s.position, s.radius, s.body) {}
+      : ProbeKind<Dim>(s, "Pa"), point_(s.position, s.radius, s.body, s.periodic) {}
   void bind(const ParticleSystem<Dim>& ps) override {
     point_.bind(ps);
     surface_.bind(ps);
@@ -122,7 +122,7 @@ class MaxPressureProbe final : public ProbeKind<Dim> {
       const Index i = rows[static_cast<std::size_t>(k)];
       Real sum = 0, count = 0;
       for (const Index j : wet_all)
-        if ((x[j] - x[i]).squaredNorm() < r2) {
+        if (this->separation(x[i], x[j]).squaredNorm() < r2) {
           sum += p[j];
           count += 1;
         }

@@ -19,6 +19,7 @@
 #pragma once
 
 #include "core/parallel.hpp"
+#include "core/periodic_axes.hpp"
 #include "core/particles.hpp"
 #include "io/probe_writer.hpp"
 #include "scene/scene.hpp"
@@ -49,6 +50,7 @@ struct ProbeSetup {
   Real radius = 0;          ///< spec.radius_m, or 1.5 l0 where it is 0
   std::int32_t body = -1;   ///< index of spec.body in scene.bodies; -1 where none is named
   bool solid_body = false;  ///< that body is a solid body
+  PeriodicAxes periodic{};  ///< the domain's periodic axes: distances to the probe through the nearest image
 
   /// For the kinds that act on a body (force, impulse, max_pressure): itself, or throws where no
   /// body is named.
@@ -105,15 +107,20 @@ class ProbeKind {
  protected:
   /// unit: the SI unit of its column NAME, or (per_component) of its columns NAME_x, NAME_y[, NAME_z].
   ProbeKind(const ProbeSetup<Dim>& s, std::string unit, bool per_component = false)
-      : spec_(s.spec), position_(s.position), radius_(s.radius), body_(s.body), unit_(std::move(unit)),
-        per_component_(per_component) {}
+      : spec_(s.spec), position_(s.position), radius_(s.radius), body_(s.body), periodic_(s.periodic),
+        unit_(std::move(unit)), per_component_(per_component) {}
   [[nodiscard]] Real radius2() const { return radius_ * radius_; }
-  [[nodiscard]] bool near(const Vec<Dim>& x) const { return (x - position_).squaredNorm() < radius2(); }
+  /// b - a through the nearest periodic image (the plain difference without periodic axes).
+  [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& a, const Vec<Dim>& b) const {
+    return periodic_.any() ? periodic_.minimum_image<Dim>(b - a) : Vec<Dim>(b - a);
+  }
+  [[nodiscard]] bool near(const Vec<Dim>& x) const { return separation(position_, x).squaredNorm() < radius2(); }
 
   ProbeSpec spec_;
   Vec<Dim> position_;
   Real radius_ = 0;
   std::int32_t body_ = -1;  ///< scene body index, -1 where none is named
+  PeriodicAxes periodic_;
   std::string unit_;
   bool per_component_ = false;
 };
@@ -126,7 +133,8 @@ using SumCount = Eigen::Matrix<Real, 2, 1>;
 template <int Dim>
 class MaterialPoint {
  public:
-  MaterialPoint(const Vec<Dim>& X0, Real radius, std::int32_t body) : X0_(X0), radius_(radius), body_(body) {}
+  MaterialPoint(const Vec<Dim>& X0, Real radius, std::int32_t body, const PeriodicAxes& periodic = {})
+      : X0_(X0), radius_(radius), body_(body), periodic_(periodic) {}
   /// The solid's reference positions ("solid_reference_position"); none without the solid model.
   void bind(const ParticleSystem<Dim>& ps) {
     reference_ = ps.fields().find("solid_reference_position") >= 0
@@ -136,7 +144,8 @@ class MaterialPoint {
   [[nodiscard]] FieldHandle<Vec<Dim>> reference() const { return reference_; }
   /// Solid particle i (of the body, if one is named) belongs to the point.
   [[nodiscard]] bool contains(std::int32_t body_i, const Vec<Dim>& X_i) const {
-    return (body_ < 0 || body_i == body_) && (X_i - X0_).squaredNorm() < radius_ * radius_;
+    const Vec<Dim> d = periodic_.any() ? periodic_.minimum_image<Dim>(X_i - X0_) : Vec<Dim>(X_i - X0_);
+    return (body_ < 0 || body_i == body_) && d.squaredNorm() < radius_ * radius_;
   }
   /// Mean displacement x - X of its particles, and their count (0 without the solid model).
   [[nodiscard]] std::pair<Vec<Dim>, Index> displacement(const ParticleSystem<Dim>& ps) const {
@@ -149,7 +158,8 @@ class MaterialPoint {
     const Sum acc = reduce_sum<Sum>(solid.begin, solid.end, Sum::Zero(), [&](Index i) -> Sum {
       Sum v = Sum::Zero();
       if (contains(b[i], X[i])) {
-        v.template head<Dim>() = x[i] - X[i];
+        // x - X through the nearest periodic image (x wraps at a periodic face, X does not).
+        v.template head<Dim>() = periodic_.any() ? periodic_.minimum_image<Dim>(x[i] - X[i]) : Vec<Dim>(x[i] - X[i]);
         v[Dim] = 1;
       }
       return v;
@@ -162,6 +172,7 @@ class MaterialPoint {
   Vec<Dim> X0_;
   Real radius_ = 0;
   std::int32_t body_ = -1;
+  PeriodicAxes periodic_;
   FieldHandle<Vec<Dim>> reference_;
 };
 

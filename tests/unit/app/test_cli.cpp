@@ -322,6 +322,55 @@ TEST(Cli, ThreeDimensionalRunWithAnStlBodyWritesEveryOutputFile) {
   fs::remove_all(dir);
 }
 
+// Periodic boundaries: the dam break as a 3D slab periodic across it (tests/validation/
+// dam_break_periodic_slab.toml, 18 x 36 x 8 fluid particles) stays the same in every z-layer, to
+// round-off, over its first 40 steps: every pair term, the PPE and the neighbour search see the
+// same neighbourhood in each layer, across the periodic faces as inside. (Later the splash's
+// chaos amplifies the round-off: 1.6e-4 m spread by t = 0.27 s.)
+TEST(Cli, APeriodicSlabStaysTheSameInEveryLayer) {
+  const fs::path dir = fresh_dir("periodic_slab");
+  const fs::path out = dir / "out";
+  const Result r = run_cli("run " + std::string(MPSFSI_SOURCE_DIR) + "/tests/validation/dam_break_periodic_slab.toml "
+                           "--quiet --threads 1 --out " + out.string() + " --set simulation.end_time_s=0.02 "
+                           "--set output.vtk=false");
+  ASSERT_EQ(r.code, 0) << r.output;
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints")) last = std::max(last, e.path());
+  mpsfsi::ParticleSystem<3> ps;
+  const auto state = mpsfsi::read_checkpoint<3>(last, ps);
+  EXPECT_NEAR(state.time_s, 0.02, 1e-12);
+  const auto x = ps[ps.position];
+  const auto p = ps[ps.pressure];
+  const auto id = ps[ps.id];
+  const mpsfsi::Range fluid = ps.range(mpsfsi::Kind::Fluid);
+  ASSERT_EQ(fluid.size(), 18u * 36u * 8u);
+  // Fluid particle ids follow the fill (after the tank's): x fastest, then y, then z (layer).
+  std::int32_t first = id[fluid.begin];
+  for (mpsfsi::Index i = fluid.begin; i < fluid.end; ++i) first = std::min(first, id[i]);
+  std::vector<mpsfsi::Index> by_id(fluid.size());
+  for (mpsfsi::Index i = fluid.begin; i < fluid.end; ++i) {
+    const auto k = static_cast<std::size_t>(id[i] - first);
+    ASSERT_LT(k, by_id.size());
+    by_id[k] = i;
+  }
+  double spread_xy = 0, spread_p = 0, p_max = 0, moved = 0;
+  for (std::size_t c = 0; c < 18u * 36u; ++c) {
+    const mpsfsi::Index a = by_id[c];
+    for (std::size_t layer = 1; layer < 8; ++layer) {
+      const mpsfsi::Index b = by_id[c + layer * 18u * 36u];
+      spread_xy = std::max({spread_xy, std::abs(x[b][0] - x[a][0]), std::abs(x[b][1] - x[a][1])});
+      spread_p = std::max(spread_p, std::abs(p[b] - p[a]));
+    }
+    p_max = std::max(p_max, p[a]);
+    moved = std::max(moved, std::abs(x[a][1] - (std::floor(x[a][1] / 0.008) + 0.5) * 0.008));
+  }
+  EXPECT_GT(p_max, 500.0);  // hydrostatic at the floor: rho g (0.292 m) = 2.9 kPa, falling
+  EXPECT_GT(moved, 1e-5);   // the column has moved (the test is not of a frozen state)
+  EXPECT_LT(spread_xy, 1e-9) << "x, y differ between the layers of one column";
+  EXPECT_LT(spread_p, 1e-6 * p_max) << "p differs between the layers of one column";
+  fs::remove_all(dir);
+}
+
 // A step set by hand that is too long for the flow or the material stops the run with exit code 3
 // and the same diagnosis files: the fluid Courant check (dam break at a fixed 5 ms, 25x its adaptive
 // step at rest: the falling column soon moves more than l0 per step) and the solid sub-step check

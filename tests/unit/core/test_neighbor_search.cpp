@@ -313,3 +313,75 @@ TYPED_TEST(NeighborSearchTest, ZeroRadiusAndInvalidInput) {
   x[7][0] = std::numeric_limits<Real>::quiet_NaN();
   EXPECT_THROW(search.build(x, 0.1, nl), std::domain_error);
 }
+
+// Periodic axes: the cell list equals the brute-force search through the nearest image, for random
+// points (some outside the box along the periodic axis: they are wrapped) and for a lattice, whose
+// every point then has the full lattice neighbour count, at the faces as in the middle.
+template <int Dim>
+void expect_periodic_search_matches(const PeriodicAxes& axes, const std::vector<Vec<Dim>>& x, Real radius) {
+  CellListSearch<Dim> cells;
+  BruteForceSearch<Dim> brute;
+  cells.set_periodic(axes);
+  brute.set_periodic(axes);
+  NeighborList got, expected;
+  cells.build(x, radius, got);
+  brute.build(x, radius, expected);
+  EXPECT_EQ(got.offsets, expected.offsets);
+  EXPECT_EQ(got.indices, expected.indices);
+  EXPECT_EQ(got.periodic, axes);
+  std::vector<Index> q1, q2;
+  for (std::size_t k = 0; k < x.size(); k += 7) {
+    cells.query(x[k], radius, q1);
+    brute.query(x[k], radius, q2);
+    ASSERT_EQ(q1, q2) << "query at " << x[k].transpose();
+  }
+}
+
+TEST(PeriodicSearch, CellListMatchesBruteForceThroughTheNearestImage) {
+  PeriodicAxes y;  // [0, 0.3) periodic along y
+  y.period = {0, 0.3, 0};
+  auto x2 = random_points<2>(1500, 0.0, 0.3, 7);
+  for (std::size_t k = 0; k < x2.size(); k += 50) x2[k][1] += 0.3;  // outside: wrapped
+  for (const Real r : {0.01, 0.04, 0.15}) expect_periodic_search_matches<2>(y, x2, r);
+  PeriodicAxes xz;  // 3D, periodic along x and z
+  xz.period = {0.2, 0, 0.1};
+  xz.lo = {-0.1, 0, 0.05};
+  std::vector<Vec<3>> x3 = random_points<3>(2000, 0.0, 0.1, 11);
+  for (auto& p : x3) p[0] = 2 * p[0] - 0.1, p[2] += 0.05;
+  for (const Real r : {0.01, 0.03, 0.05}) expect_periodic_search_matches<3>(xz, x3, r);
+  // The period must hold two radii: else a point would see two images of a neighbour.
+  CellListSearch<2> cells;
+  cells.set_periodic(y);
+  NeighborList nl;
+  EXPECT_THROW(cells.build(x2, 0.16, nl), std::invalid_argument);
+  KdTreeSearch<2> tree;
+  EXPECT_THROW(tree.set_periodic(y), std::invalid_argument);
+}
+
+TEST(PeriodicSearch, PeriodicLatticeHasTheSameNeighbourCountEverywhere) {
+  // 12 x 8 lattice points on [0, 12 l0) x [0, 8 l0), periodic along both: every point has the 20
+  // neighbours of a disk of radius 2.5 l0 (lattice points with 0 < i^2 + j^2 < 6.25).
+  const Real l0 = 0.01;
+  PeriodicAxes both;
+  both.period = {12 * l0, 8 * l0, 0};
+  std::vector<Vec<2>> x;
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 12; ++i) x.emplace_back((i + 0.5) * l0, (j + 0.5) * l0);
+  CellListSearch<2> cells;
+  cells.set_periodic(both);
+  NeighborList nl;
+  cells.build(x, 2.5 * l0, nl);
+  for (Index i = 0; i < nl.size(); ++i) {
+    ASSERT_EQ(nl.count(i), 20u) << "point " << i;
+    for (const Index j : nl[i]) EXPECT_LT(nl.separation<2>(x[i], x[j]).norm(), 2.5 * l0);
+  }
+  // The separation across a face is the short way round: (0.5 l0) - (11.5 l0) -> +1 l0.
+  EXPECT_NEAR(nl.separation<2>(x[11], x[0]).x(), l0, 1e-15);
+  EXPECT_NEAR(nl.separation<2>(x[0], x[11]).x(), -l0, 1e-15);
+  // An interior pair keeps its plain difference bit for bit.
+  EXPECT_EQ(nl.separation<2>(x[13], x[14]), Vec<2>(x[14] - x[13]));
+  // wrap(): into [lo, lo + P), unchanged inside.
+  EXPECT_NEAR(both.wrap<2>(Vec<2>(-0.25 * l0, 9 * l0)).x(), 11.75 * l0, 1e-15);
+  EXPECT_NEAR(both.wrap<2>(Vec<2>(-0.25 * l0, 9 * l0)).y(), 1 * l0, 1e-15);
+  EXPECT_EQ(both.wrap<2>(x[5]), x[5]);
+}

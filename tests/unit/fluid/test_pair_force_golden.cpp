@@ -690,7 +690,7 @@ TEST(GoldenFluid, ThreeDimensionalPairTermsUseTheirDimensionFactors) {
     expect_all_near<3>(got, want, 0, 5, form == LaplacianForm::Standard ? "3D standard Laplacian" : "3D HL");
   }
   const CouplingForceTerms ct{Weight{WeightFunction::KoshizukaOka, kRe}, n0, kRho, kRho * kL0 * kL0 * kL0};
-  const Vec<3> a = fluid_solid_pair_acceleration<3>(x[0], x[4], p[0], p[4], ct);
+  const Vec<3> a = fluid_solid_pair_acceleration<3>(Vec<3>(x[4] - x[0]), p[0], p[4], ct);
   const Vec<3> r = x[4] - x[0];
   const Vec<3> want = -3 / (n0 * kRho) * (p[0] + p[4]) * w_ko(r.norm(), kRe) / r.squaredNorm() * r;
   EXPECT_LE((a - want).norm(), kRel * want.norm());

@@ -81,11 +81,11 @@ TEST(GoldenCoupling, CouplingForceMatchesItsFormulaPairByPair) {
   EXPECT_LE(total.norm(), 1e-15 * (force[0].norm() + force[1].norm()));
   // The single pair on its own, and a literal: f = 0, s = 3, r = (1.1, -0.95) l0, p_f + p_s = 2600 Pa
   // gives a = (-18.41829, 15.90671) m/s^2 (python, the formula above).
-  const Vec<2> a03 = fluid_solid_pair_acceleration<2>(c.x[0], c.x[3], c.p[0], c.p[3], terms());
+  const Vec<2> a03 = fluid_solid_pair_acceleration<2>(Vec<2>(c.x[3] - c.x[0]), c.p[0], c.p[3], terms());
   EXPECT_LE((a03 - hand_pair(c, 0, 3)).norm(), kRel * a03.norm());
   EXPECT_NEAR(a03.x(), -18.41829, 1e-5);
   EXPECT_NEAR(a03.y(), 15.90671, 1e-5);
-  EXPECT_EQ(fluid_solid_pair_acceleration<2>(c.x[2], c.x[3], c.p[2], c.p[3], terms()), Vec<2>::Zero()) << "beyond re";
+  EXPECT_EQ(fluid_solid_pair_acceleration<2>(Vec<2>(c.x[3] - c.x[2]), c.p[2], c.p[3], terms()), Vec<2>::Zero()) << "beyond re";
 }
 
 // The fluid's own gradient with terms.coupled = the solid range: fluid 0 and 1 touch the solid and
