@@ -13,6 +13,8 @@ median wall time is reported (the machines are shared and noisy).
 Default resolutions: about 1e4, 4e4 and 1.6e5 fluid particles (l0 = 2.06, 1.03, 0.516 mm), simulated
 to 0.1, 0.04 and 0.02 s, the windows of the DualSPHysics figures quoted in the Fluid issue.
 --model weakly_compressible runs the explicit model (c0 = 25 m/s, 10 sqrt(2 g H)) instead.
+--scene examples/dam_break_3d/scene.toml runs the 3D dam break (l0 from the fluid body's volume:
+N l0^3 = its volume; the tank's walls add about as many particles again at 10^5).
 
 Two costs per fluid particle-step are printed: "run" (the whole wall time, set-up and output
 included, the figure a user sees) and "step" (the sum of the step's profile parts: neighbour
@@ -29,7 +31,6 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpsfsi_tools as mt  # noqa: E402
 
-COLUMN_AREA = 0.146 * 0.292  # m^2
 
 
 def run_once(binary, scene, out, overrides, threads):
@@ -62,10 +63,17 @@ def main():
 
     model_sets = [] if args.model == "projection" else \
         ["fluid.pressure_model=weakly_compressible", "fluid.sound_speed_m_s=25"]
+    # The fluid column's area (2D) or volume (3D), from the scene's fluid body.
+    scene = mt.load_scene(args.scene)
+    dim = scene["simulation"]["dimension"]
+    water = next(b for b in scene["body"] if b["kind"] == "fluid")
+    column = 1.0
+    for a in range(dim):
+        column *= water["max_m"][a] - water["min_m"][a]
     rows = []
     for item in args.particles.split(","):
         n_target, t_end = (float(v) for v in item.split(":"))
-        l0 = (COLUMN_AREA / n_target) ** 0.5
+        l0 = (column / n_target) ** (1.0 / dim)
         for threads in (int(t) for t in args.threads.split(",")):
             results = []
             for r in range(args.repeat):
@@ -91,19 +99,22 @@ def main():
                 "cpu_us": 1e6 * cpu / (steps * nf), "load": os.getloadavg()[0],
                 "sim_per_wall": s["physical_time_s"] / s["wall_time_s"],
                 "kib_per_particle": rss_kib / s["particles"]["total"],
+                "us_per_any_particle_step": 1e6 * step_only_s / (steps * s["particles"]["total"]),
             })
             print(f"done: {nf} fluid particles, {threads} thread(s): {rows[-1]['us_per_particle_step']:.2f} us/particle-step",
                   file=sys.stderr)
 
-    print(f"model: {args.model}\n")
+    print(f"model: {args.model}, {dim}D\n")
     print("| fluid particles | all particles | l0 [mm] | threads | simulated [s] | steps | PPE its mean / max | "
-          "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step / run CPU | simulated s per wall s | "
+          "search | assembly | solve | other | step [ms] | µs per fluid particle-step: run / step / run CPU | "
+          "µs step per particle-step, all particles | simulated s per wall s | "
           "peak RSS per particle [KiB] | load |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['fluid']:,} | {r['total']:,} | {r['l0_mm']:.3f} | {r['threads']} | {r['t_end']:g} | {r['steps']} | "
               f"{r['its_mean']:.1f} / {r['its_max']:.0f} | {r['neighbor_search']:.2f} | {r['ppe_assembly']:.2f} | "
               f"{r['ppe_solve']:.2f} | {r['fluid_other']:.2f} | {r['step_ms']:.2f} | {r['us_per_particle_step']:.2f} / {r['us_step_only']:.2f} / {r['cpu_us']:.2f} | "
+              f"{r['us_per_any_particle_step']:.2f} | "
               f"{r['sim_per_wall']:.2e} | {r['kib_per_particle']:.2f} | {r['load']:.1f} |".replace(",", "\u2009"))
     return 0
 

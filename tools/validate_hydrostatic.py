@@ -4,10 +4,12 @@
 
 Runs examples/hydrostatic_tank/scene.toml (or uses --existing DIR) and reads the final HDF5
 checkpoint (positions, pressures, velocities of every particle), probes.csv and summary.json.
-H is the water depth of the scene (fluid particle count x l0^2 / tank width).
+H is the water depth of the scene (fluid particle count x l0^d / tank floor area). 2D or 3D (the
+summary's dimension): "up" is the last axis (y in 2D, z in 3D), the others are horizontal; with
+--scene examples/hydrostatic_tank_3d/scene.toml the 3D tank.
 
 Error metrics, at the end of the run:
-  floor_error     mean pressure of the floor wall row (y = -l0/2, away from the side walls) / (rho g H) - 1.
+  floor_error     mean pressure of the floor wall row (up = -l0/2, away from the side walls) / (rho g H) - 1.
                   The Dirichlet row p = 0 is the top row of particle centres (H - l0/2), so the floor
                   wall row is at depth H exactly.
   slope_error     fitted -dp/dy of the inner fluid (0.1 H < y < 0.9 H) / (rho g) - 1
@@ -65,9 +67,12 @@ def main():
             kc = np.array(f["fields/kind"]).ravel()
             nc = np.array(f["fields/number_density"]).ravel()
             tc = float(f.attrs["time_s"])
-        lo, hi = xc[kc == 0, 0].min(), xc[kc == 0, 0].max()
-        depth = xc[kc == 0, 1].max()
-        m = (kc == 0) & (xc[:, 1] > 0.1 * depth) & (xc[:, 1] < 0.9 * depth) & (xc[:, 0] > lo + 0.1 * (hi - lo)) & (xc[:, 0] < hi - 0.1 * (hi - lo))
+        up = xc.shape[1] - 1
+        depth = xc[kc == 0, up].max()
+        m = (kc == 0) & (xc[:, up] > 0.1 * depth) & (xc[:, up] < 0.9 * depth)
+        for a in range(up):
+            lo, hi = xc[kc == 0, a].min(), xc[kc == 0, a].max()
+            m &= (xc[:, a] > lo + 0.1 * (hi - lo)) & (xc[:, a] < hi - 0.1 * (hi - lo))
         return tc, float(nc[m].mean())
 
     series = [interior_mean_n(c) for c in checkpoints]
@@ -83,20 +88,30 @@ def main():
     l0 = summary["particle_spacing_m"]
     rho, g = 1000.0, 9.81
     fluid, wall_kind = kind == 0, kind == 2
-    # Tank: the fluid-side box is spanned by the wall particles' inner row; width from the fluid extent.
-    x_min = x[fluid, 0].min() - l0 / 2
-    x_max = x[fluid, 0].max() + l0 / 2
-    width = round((x_max - x_min) / l0) * l0
-    H = fluid.sum() * l0 * l0 / width
+    dim = x.shape[1]
+    up = dim - 1
+    # Tank: the fluid-side box, from the floor's wall row (up = -l0/2), which spans it plus one l0 (its
+    # corner particles at -l0/2 and W + l0/2). Not from the fluid's extent: corner particles settle
+    # up to l0/4 nearer the walls, which would round the width up by one l0.
+    floor_row = wall_kind & (np.abs(x[:, up] + l0 / 2) < 0.25 * l0)
+    away = np.ones(len(x), dtype=bool)  # away from the side walls (inner 80 % of each horizontal width)
+    area = 1.0
+    for a in range(up):
+        a_min = x[floor_row, a].min() + l0 / 2
+        a_max = x[floor_row, a].max() - l0 / 2
+        width = round((a_max - a_min) / l0) * l0
+        area *= width
+        away &= (x[:, a] > a_min + 0.1 * width) & (x[:, a] < a_max - 0.1 * width)
+    H = fluid.sum() * l0 ** dim / area
     y_s = H - l0 / 2
     rgH = rho * g * H
 
-    floor = wall_kind & (np.abs(x[:, 1] + l0 / 2) < 0.25 * l0) & (x[:, 0] > x_min + 0.1 * width) & (x[:, 0] < x_max - 0.1 * width)
+    floor = floor_row & away
     floor_error = p[floor].mean() / rgH - 1
-    inner = fluid & (x[:, 1] > 0.1 * H) & (x[:, 1] < 0.9 * H) & (x[:, 0] > x_min + 0.1 * width) & (x[:, 0] < x_max - 0.1 * width)
-    slope, icpt = np.polyfit(x[inner, 1], p[inner], 1)
+    inner = fluid & (x[:, up] > 0.1 * H) & (x[:, up] < 0.9 * H) & away
+    slope, icpt = np.polyfit(x[inner, up], p[inner], 1)
     slope_error = -slope / (rho * g) - 1
-    profile_rms = float(np.sqrt(np.mean(((p[inner] - rho * g * (y_s - x[inner, 1])) / rgH) ** 2)))
+    profile_rms = float(np.sqrt(np.mean(((p[inner] - rho * g * (y_s - x[inner, up])) / rgH) ** 2)))
 
     probe_rms = float("nan")
     if "p_near_floor" in probes:
@@ -109,13 +124,15 @@ def main():
     speed = np.linalg.norm(u[fluid], axis=1)
     c = (g * H) ** 0.5
     rms_speed, max_speed = float(np.sqrt(np.mean(speed ** 2))) / c, float(speed.max()) / c
-    cols = np.floor((x[fluid, 0] - x_min) / l0).astype(int)
-    tops = np.array([x[fluid][cols == k, 1].max() for k in np.unique(cols)])
+    cols = np.floor(x[fluid, :up] / l0).astype(int)  # one column per l0 (x l0) of the floor
+    _, col = np.unique(cols, axis=0, return_inverse=True)
+    tops = np.full(col.max() + 1, -np.inf)
+    np.maximum.at(tops, col.ravel(), x[fluid, up])
     surface_std = float(tops.std() / l0)
 
     print("case,l0_m,particles_fluid,steps,wall_time_s,end_time_s,floor_error,slope_error,profile_rms,probe_rms,"
           "volume_drift,rms_speed_sqrt_gH,max_speed_sqrt_gH,surface_std_l0")
-    print(f"hydrostatic_tank,{l0:g},{summary['particles']['fluid']},{summary['steps']},"
+    print(f"{'hydrostatic_tank' if dim == 2 else 'hydrostatic_tank_3d'},{l0:g},{summary['particles']['fluid']},{summary['steps']},"
           f"{summary.get('wall_time_s', wall or 0):.1f},{t_end:g},{floor_error:+.4f},{slope_error:+.4f},{profile_rms:.4f},"
           f"{probe_rms:.4f},{volume_drift:+.2e},{rms_speed:.2e},{max_speed:.2e},{surface_std:.3f}")
 
@@ -124,12 +141,12 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4.5))
-        a1.plot(p[fluid] / rgH, x[fluid, 1] / H, ".", ms=2, label="fluid particles")
-        a1.plot(p[wall_kind] / rgH, x[wall_kind, 1] / H, "s", ms=2, mfc="none", label="wall particles")
+        a1.plot(p[fluid] / rgH, x[fluid, up] / H, ".", ms=2, label="fluid particles")
+        a1.plot(p[wall_kind] / rgH, x[wall_kind, up] / H, "s", ms=2, mfc="none", label="wall particles")
         yy = np.linspace(-l0 / 2, y_s, 50)
-        a1.plot(rho * g * (y_s - yy) / rgH, yy / H, "k-", label="rho g (H - l0/2 - y)")
+        a1.plot(rho * g * (y_s - yy) / rgH, yy / H, "k-", label="rho g (H - l0/2 - " + "yz"[up - 1] + ")")
         a1.set_xlabel("p / (rho g H)")
-        a1.set_ylabel("y / H")
+        a1.set_ylabel("yz"[up - 1] + " / H")
         a1.set_title(f"t = {t_end:g} s: floor error {100 * floor_error:+.2f} %, slope {100 * slope_error:+.2f} %")
         a1.grid(alpha=0.3)
         a1.legend(fontsize=8)

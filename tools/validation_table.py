@@ -96,7 +96,7 @@ def dam_break_front(out, rows):
 
 
 def hydrostatic(out, rows):
-    r = rows["hydrostatic_tank"][0]
+    r = (rows.get("hydrostatic_tank") or rows["hydrostatic_tank_3d"])[0]
     floor, drift = num(r["floor_error"]), num(r["volume_drift"])
     return dict(l0=r["l0_m"], particles=ints([r], "particles_fluid"), steps=ints([r], "steps"),
                 error=f"floor wall pressure {f(100 * floor, '+.2f')} % of ρgH; slope {f(100 * num(r['slope_error']), '+.2f')} %; "
@@ -118,6 +118,46 @@ def wall_pressure(out, rows):
                          "; peak and plateau against the median only (the experiment's percentile band is not in the data)"),
                 target="impact at the lowest usable sensor (S3) within 0.1 in T of the experiment (peak, plateau: "
                        "within the experiment's 2.5–97.5 % band once digitised)", met=d3 is not None and abs(d3) <= 0.1)
+
+
+def dam_break_vs_2d(out, rows):
+    """A 3D dam break (side walls, or a periodic slab) against the experiment and the 2D run at its l0."""
+    r = rows["dam_break_front"][0]
+    rms2, mean2 = num(r["rms_Z_vs_2D"]), num(r["mean_Z_minus_2D"])
+    tol = search(r"RMS against the 2D run at the same l0 [0-9.]+ <= ([0-9.]+) in Z", out)
+    return dict(l0=r["l0_m"], particles=ints([r], "particles_fluid"), steps=ints([r], "steps"),
+                error=f"RMS of Z − Z_2D (2D run, same l0) = {f(rms2, '.3f')}, mean {f(mean2, '+.3f')}; RMS of Z − Z_exp(KO) "
+                      f"= {f(num(r['rms_Z_vs_KO']), '.2f')} (outside the experimental band by up to "
+                      f"{f(num(r['max_outside_band_Z']), '.2f')}, as the 2D model)",
+                target=(f"RMS against the 2D run ≤ {tol:g} in Z (a quarter of the experiments' spread)" if tol else
+                        "against the 2D run and the experiment (reported)"),
+                met=(rms2 is not None and rms2 <= tol) if tol else rms2 is not None and rms2 <= 0.05)
+
+
+def plate_vs_2d(out, rows):
+    rs = rows["oscillating_plate"]
+    m = re.search(r"(PASS|FAIL): period ([-+0-9.]+) % from the 2D run at H/l0 = (\d+) \(tolerance ([0-9.]+) %\)", out)
+    fin = rs[-1]
+    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
+                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps",
+                error=f"period {m.group(2) if m else '–'} % from the 2D plane-strain run at the same l0 (period "
+                      f"{joined(rs, 'period_err_pct', '+.1f')} % against Euler–Bernoulli, plane strain)",
+                target=f"period within {m.group(4) if m else '2'} % of the 2D run (a free-sided plate would be 8.2 % shorter)",
+                met=bool(m) and m.group(1) == "PASS")
+
+
+def oscillating_beam_3d(out, rows):
+    rs = rows["oscillating_plate"]
+    ext = search(r"extrapolated to l0 -> 0 .*?period [0-9.]+ \+- [0-9.]+ s \(([-+0-9.]+) %", out)
+    order = search(r"extrapolated to l0 -> 0 .*?period .*?measured order ([0-9.]+)\)", out)
+    fin = rs[-1]
+    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
+                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps",
+                error=f"period {joined(rs, 'period_err_pct', '+.1f')} % against Euler–Bernoulli T = 0.2768 s (beam, E) "
+                      f"(extrapolated {f(ext, '+.1f')} %, measured order {f(order, '.2f')}); amplitude "
+                      f"{joined(rs, 'amp_err_pct', '+.1f')} %",
+                target="first bending period within 3 % at the finest l0",
+                met=abs(num(fin["period_err_pct"])) <= 3)
 
 
 def oscillating_plate(out, rows):
@@ -279,6 +319,21 @@ CASES = [
     ("wedge_steel", "mild-steel wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("steel"), "wedge"),
     ("wedge_tin", "tin wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("tin"), "wedge"),
     ("gate", "elastic gate (Antoci et al. 2007), 0.4 s", "validate_gate.py", ["--l0", "0.0025", "0.00166667", "0.00125"], gate, "gate"),
+    # 3D (issue 17)
+    ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
+     ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),
+    ("dam_break_3d", "3D dam break between side walls 0.08 m apart (Koshizuka & Oka 1996), T ≤ 3",
+     "validate_dam_break.py", ["--scene", "examples/dam_break_3d/scene.toml", "--compare-2d", "--experiment-band", "report"],
+     dam_break_vs_2d, "dam_break_3d"),
+    ("periodic_slab_dam_break", "2D dam break as a 3D slab 8 l0 thick, periodic in z, T ≤ 3", "validate_dam_break.py",
+     ["--scene", "tests/validation/dam_break_periodic_slab.toml", "--compare-2d", "--tolerance-2d", "0.05",
+      "--experiment-band", "report"], dam_break_vs_2d, "dam_break_periodic_slab"),
+    ("periodic_slab_plate", "oscillating plate as a 3D slab 8 l0 thick, periodic in z (plane strain)",
+     "validate_oscillating_plate.py", ["--scene", "tests/validation/oscillating_plate_periodic_slab.toml",
+                                       "--h-over-l0", "5", "--compare-2d", "0.02"], plate_vs_2d, "oscillating_plate_periodic_slab"),
+    ("oscillating_beam_3d", "3D cantilever beam, square section (L/H = 10), first bending period, 0.6 s",
+     "validate_oscillating_plate.py", ["--scene", "examples/oscillating_plate/beam_3d.toml", "--h-over-l0", "4", "6", "8", "10"],
+     oscillating_beam_3d, "oscillating_beam_3d"),
 ]
 
 
@@ -472,6 +527,19 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   published particle results (0.039–0.043 m), and the peak time (0.118–0.122 s) does not move towards
   the experiment's 0.161 s with l0. The miss in time is what every published particle result shares;
   the ±6 % scatter in dx_max between resolutions is not yet explained (issue 16 §2 stays open for it).
+- 3D (issue 17; the rows from "3D hydrostatic tank" on). Still water: the floor pressure −0.79 /
+  −0.95 / −0.74 % of ρgH at l0 = 50 / 33 / 25 mm, at the method's limit as in 2D (study section), the
+  interior volume drift below 2·10⁻⁴. The dam break between side walls: RMS of Z − Z_exp(KO) 0.146 /
+  0.236 / 0.282 at l0 = 16 / 12 / 8 mm, rising towards the 0.30 that the 2D model and KO's own MPS
+  curve keep from the experiment (measured order 3.0, extrapolated 0.301 ± 0.024), and within 0.04 in
+  Z of the 2D run at the same l0 (0.024 ahead on average). Periodic boundaries (docs/scenes.md): the
+  2D dam break and the plane-strain plate as 3D slabs 8 l0 thick, periodic across them, reproduce the
+  2D runs (0.038 in Z; period +1.0 %) and stay the same in every layer to 10⁻⁹ m over the first 40
+  steps (Cli.APeriodicSlabStaysTheSameInEveryLayer). The 3D cantilever beam converges with a measured
+  order 1.6–1.8 like the 2D plate (+18.2 / +8.9 / +5.5 / +3.9 % at H/l0 = 4 / 6 / 8 / 10,
+  extrapolated +0.5 ± 4.2 %), but its finest affordable run (13 000 particles, 98 000 sub-steps, 11
+  min on one core) misses the 3 % target that the 2D plate reaches at H/l0 = 20. Not yet in 3D: the
+  clamped square plate (Timoshenko), the wedge as a periodic slab, the 3D gate.
 
 ## Speed against error: study `default`
 

@@ -13,7 +13,7 @@ class BruteForceSearch final : public NeighborSearch<Dim> {
     points_.assign(points.begin(), points.end());
     const Index n = static_cast<Index>(points.size());
     out.radius = radius;
-    out.periodic = periodic_;
+    out.set_periodic(periodic_);
     out.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
     out.indices.clear();
     const Real r2 = radius * radius;

@@ -230,7 +230,7 @@ void CellListSearch<Dim>::scan_chunk(Index chunk, Real r2, NeighborList& out) co
 
 template <int Dim>
 void CellListSearch<Dim>::build(std::span<const Vec<Dim>> points, Real radius, NeighborList& out) {
-  out.periodic = periodic_;
+  out.set_periodic(periodic_);
   if (!periodic_.any()) {
     originals_ = static_cast<Index>(points.size());
     build_points(points, radius, out);

@@ -17,13 +17,19 @@ struct NeighborList {
   std::vector<Index> indices;
   Real radius = 0;                   ///< search radius [m] the list was built for
   PeriodicAxes periodic;             ///< the periodic axes the list was built with (none: open)
+  bool wraps = false;                ///< periodic.any(), kept beside it for the pair loops' one test
 
   /// r_ij = x_j - x_i through the nearest periodic image (core/periodic_axes.hpp); the plain
   /// difference when no axis is periodic. Every pair term takes its separation from here.
   template <int Dim>
   [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& xi, const Vec<Dim>& xj) const {
-    const Vec<Dim> d = xj - xi;
-    return periodic.any() ? periodic.minimum_image<Dim>(d) : d;
+    if (!wraps) [[likely]]
+      return xj - xi;
+    return periodic.minimum_image<Dim>(xj - xi);
+  }
+  void set_periodic(const PeriodicAxes& axes) {
+    periodic = axes;
+    wraps = axes.any();
   }
 
   [[nodiscard]] Index size() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size() - 1); }

@@ -468,7 +468,7 @@ TableSchema<ProbeSpec> probe_keys() {
               // The probe kinds: each name is a class of src/run/probe_kinds/ in probe_kind_table.cpp.
               text_choice<S>("quantity", &S::quantity,
                              {"pressure", "velocity", "displacement", "force", "front_x", "deflection", "strain",
-                              "max_pressure", "impulse", "kinetic_energy"},
+                              "max_pressure", "impulse", "kinetic_energy", "water_height"},
                              "Sampled quantity: pressure [Pa] (mean over fluid and wall particles within radius_m), "
                              "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
                              "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
@@ -481,11 +481,14 @@ TableSchema<ProbeSpec> probe_keys() {
                              "particles averaged with its wetted neighbours within radius_m), impulse [N s/m in 2D] "
                              "(time integral of the force on probe.body over every step, one column per component), "
                              "kinetic_energy [J/m in 2D, J in 3D] (sum of m |u|^2 / 2 over the whole fluid, m = rho "
-                             "l0^d; position_m and radius_m are not used).")
+                             "l0^d; position_m and radius_m are not used), water_height [m] (a wave gauge: the height "
+                             "along -gravity of the highest fluid particle within radius_m of the probe point "
+                             "horizontally, plus l0/2; 0 with none).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
-                        "Averaging radius (front_x: half-height of the band); 0 means 1.5 l0."),
+                        "Averaging radius (front_x: half-height of the band; water_height: horizontal radius of "
+                        "the gauge); 0 means 1.5 l0."),
               text<S>("body", &S::body,
                       "force, impulse, max_pressure (required): the wall or solid body the fluid pushes on; pressure "
                       "(optional): a solid body the probe is attached to, position_m then being a reference (t = 0) "

@@ -60,4 +60,36 @@ class FrontXProbe final : public ProbeKind<Dim> {
   int up_ = Dim - 1;  ///< the height axis
 };
 
+/// water_height: a wave gauge. The height (along -gravity; the last axis without gravity) of the
+/// highest fluid particle whose horizontal distance (across gravity) from the probe point is within
+/// radius_m, plus l0/2 (the particle's top: the free surface above the top row of centres);
+/// 0 with no fluid over the gauge [m]. With the floor at height 0 it is the water depth there.
+template <int Dim>
+class WaterHeightProbe final : public ProbeKind<Dim> {
+ public:
+  explicit WaterHeightProbe(const ProbeSetup<Dim>& s)
+      : ProbeKind<Dim>(s, "m"), half_l0_(0.5 * s.scene.particle_spacing_m) {
+    for (int a = 0; a < Dim; ++a)
+      if (std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(a)]) >
+          std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(up_)]))
+        up_ = a;
+  }
+  void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
+    const auto x = ps[ps.position];
+    const Range fluid = ps.range(Kind::Fluid);
+    const Real lowest = -std::numeric_limits<Real>::infinity();
+    const Real r2 = this->radius2();
+    const Real top = reduce_max(fluid.begin, fluid.end, [&](Index i) {
+      Vec<Dim> d = this->separation(this->position_, x[i]);
+      d[up_] = 0;  // horizontal distance only
+      return d.squaredNorm() < r2 ? x[i][up_] : lowest;
+    });
+    out.push_back(std::isfinite(top) ? top + half_l0_ : 0.0);
+  }
+
+ private:
+  int up_ = Dim - 1;  ///< the height axis
+  Real half_l0_ = 0;
+};
+
 }  // namespace mpsfsi::probe_kinds

@@ -41,6 +41,7 @@ constexpr ProbeKindEntry<Dim> kTable[] = {
     {"max_pressure", make<MaxPressureProbe<Dim>, Dim>},
     {"impulse", make<ImpulseProbe<Dim>, Dim>},
     {"kinetic_energy", make<KineticEnergyProbe<Dim>, Dim>},
+    {"water_height", make<WaterHeightProbe<Dim>, Dim>},
 };
 
 }  // namespace

@@ -100,3 +100,40 @@ TEST(ProbeKinds, SamplingBeforeBindIsAnError) {
   sampler.bind(ps);
   EXPECT_NO_THROW((void)sampler.sample(ps, 0.0));
 }
+
+// water_height, a wave gauge: over a block of water of depth h (top row of centres at h - l0/2) it
+// reads h, beside the block 0; the height axis follows gravity (y in 2D, z in 3D, y in a 3D scene
+// with gravity along -y).
+namespace {
+
+template <int Dim>
+void expect_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
+  const Real l0 = 0.01;
+  ParticleSystem<Dim> ps;
+  ps.add_particles(Kind::Fluid, fill_box<Dim>(Vec<Dim>::Zero(), L, l0), 0);
+  ps.sort_by_kind();
+  Scene s;
+  s.dimension = Dim;
+  s.particle_spacing_m = l0;
+  s.gravity_m_s2 = g;
+  s.fluid = FluidSpec{};
+  Point over{}, beside{};
+  for (int a = 0; a < Dim; ++a) over[static_cast<std::size_t>(a)] = a == up ? 0.0 : 0.5 * L[a];
+  beside = over;
+  beside[0] = L[0] + 0.1;
+  s.probes = {ProbeSpec{"H", "water_height", over, 0.02, 0, ""}, ProbeSpec{"dry", "water_height", beside, 0.02, 0, ""}};
+  const ProbeSampler<Dim> sampler(s, ps);
+  EXPECT_EQ(sampler.columns()[0].unit, "m");
+  const auto v = sampler.sample(ps, 0.0);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_NEAR(v[0], L[up], 1e-12);
+  EXPECT_EQ(v[1], 0.0);
+}
+
+}  // namespace
+
+TEST(ProbeKinds, WaterHeightGaugeReadsTheDepthAndZeroWhereDry) {
+  expect_gauge_reads_depth<2>(Vec<2>(0.3, 0.17), {0, -9.81, 0}, 1);
+  expect_gauge_reads_depth<3>(Vec<3>(0.3, 0.1, 0.23), {0, 0, -9.81}, 2);
+  expect_gauge_reads_depth<3>(Vec<3>(0.3, 0.19, 0.05), {0, -9.81, 0}, 1);
+}
