@@ -129,9 +129,9 @@ def dam_break_vs_2d(out, rows):
                 error=f"RMS of Z − Z_2D (2D run, same l0) = {f(rms2, '.3f')}, mean {f(mean2, '+.3f')}; RMS of Z − Z_exp(KO) "
                       f"= {f(num(r['rms_Z_vs_KO']), '.2f')} (outside the experimental band by up to "
                       f"{f(num(r['max_outside_band_Z']), '.2f')}, as the 2D model)",
-                target=(f"RMS against the 2D run ≤ {tol:g} in Z (a quarter of the experiments' spread)" if tol else
-                        "against the 2D run and the experiment (reported)"),
-                met=(rms2 is not None and rms2 <= tol) if tol else rms2 is not None and rms2 <= 0.05)
+                target=f"RMS against the 2D run at the same l0 ≤ {tol or 0.05:g} in Z (a quarter of the experiments' spread; "
+                       "the experimental band is reported, as for 2D)",
+                met=rms2 is not None and rms2 <= (tol or 0.05))
 
 
 def plate_vs_2d(out, rows):
@@ -158,6 +158,20 @@ def oscillating_beam_3d(out, rows):
                       f"{joined(rs, 'amp_err_pct', '+.1f')} %",
                 target="first bending period within 3 % at the finest l0",
                 met=abs(num(fin["period_err_pct"])) <= 3)
+
+
+def spheric2(out, rows):
+    r = rows["spheric2"][0]
+    arr, mean, peak = num(r["P1_arrival_err_s"]), num(r["P1_mean_err"]), num(r["P1_peak_err"])
+    h2, h4 = num(r["H2_nrms"]), num(r["H4_nrms"])
+    return dict(l0=r["l0_m"], particles=ints([r], "particles_fluid"), steps=ints([r], "steps"),
+                error=f"P1 arrival {f(arr, '+.3f')} s; P1 mean (0.6–1.2 s) {f(None if mean is None else 100 * mean, '+.0f')} %; "
+                      f"P1 peak {f(None if peak is None else 100 * peak, '+.0f')} %; P5 arrival {f(num(r['P5_arrival_err_s']), '+.3f')} s; "
+                      f"H1–H4 RMS / max {joined([r], 'H1_nrms', '.3f')}, {f(h2, '.3f')}, {joined([r], 'H3_nrms', '.3f')}, {f(h4, '.3f')}",
+                target="P1 arrival within 0.04 s (0.02 s + the door), P1 mean within 15 %, H2 and H4 RMS ≤ 10 % of their "
+                       "largest height (benchmarks-2.md §A1; P1 peak ±35 % and P5 arrival ±0.1 s reported)",
+                met=arr is not None and abs(arr) <= 0.04 and mean is not None and abs(mean) <= 0.15
+                and h2 is not None and h2 <= 0.10 and h4 is not None and h4 <= 0.10)
 
 
 def oscillating_plate(out, rows):
@@ -334,6 +348,8 @@ CASES = [
     ("oscillating_beam_3d", "3D cantilever beam, square section (L/H = 10), first bending period, 0.6 s",
      "validate_oscillating_plate.py", ["--scene", "examples/oscillating_plate/beam_3d.toml", "--h-over-l0", "4", "6", "8", "10"],
      oscillating_beam_3d, "oscillating_beam_3d"),
+    ("spheric2", "SPHERIC test 2: 3D dam break with a box (Kleefsman et al. 2005), 0–1.5 s", "validate_spheric2.py", [],
+     spheric2, "spheric2"),
 ]
 
 

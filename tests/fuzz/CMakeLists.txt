@@ -12,8 +12,9 @@ endif()
 
 file(GLOB fuzz_scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 get_target_property(toml_include tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-add_executable(fuzz_scene_parser fuzz_scene_parser.cpp ${fuzz_scene_sources})
-# Only the scene layer: its physics includes are parameter headers, so no other library is built.
+# The STL checks of shape = "stl" (check_closed_surface) are the one core source the parser calls.
+add_executable(fuzz_scene_parser fuzz_scene_parser.cpp ${fuzz_scene_sources} ${PROJECT_SOURCE_DIR}/src/core/triangle_mesh.cpp)
+# Only the scene layer (and that file): its physics includes are parameter headers, so no other library is built.
 target_include_directories(fuzz_scene_parser PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(fuzz_scene_parser SYSTEM PRIVATE ${toml_include})
 target_compile_definitions(fuzz_scene_parser PRIVATE TOML_HEADER_ONLY=1)

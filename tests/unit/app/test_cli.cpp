@@ -15,7 +15,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -284,9 +283,14 @@ TEST(Cli, ThreeDimensionalRunWithAnStlBodyWritesEveryOutputFile) {
           "/tests/unit/scene/stl/cube_100mm.stl\"\nunits = \"mm\"\ntranslate_m = [0.4, 0.01, 0.0]\nwall_layers = 2\n"
           "\n[[body]]\nname = \"drop\"\nkind = \"fluid\"\nshape = \"sphere\"\ncenter_m = [0.25, 0.04, 0.3]\nradius_m = 0.035\n";
   // The cube is 0.1 m wide: the tank, the column and the domain are widened to 0.12 m for it.
-  text = std::regex_replace(text, std::regex("max_m = \\[0.584, 0.08, 0.6\\]"), "max_m = [0.584, 0.12, 0.6]");
-  text = std::regex_replace(text, std::regex("max_m = \\[0.146, 0.08, 0.292\\]"), "max_m = [0.146, 0.12, 0.292]");
-  text = std::regex_replace(text, std::regex("max_m = \\[0.654, 0.15, 1.0\\]"), "max_m = [0.654, 0.19, 1.0]");
+  auto widen = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  widen("max_m = [0.584, 0.08, 0.6]", "max_m = [0.584, 0.12, 0.6]");
+  widen("max_m = [0.146, 0.08, 0.292]", "max_m = [0.146, 0.12, 0.292]");
+  widen("max_m = [0.654, 0.15, 1.0]", "max_m = [0.654, 0.19, 1.0]");
   std::ofstream(dir / "scene.toml") << text;
   const fs::path out = dir / "out";
   const Result r = run_cli("run " + (dir / "scene.toml").string() + " --quiet --threads 1 --out " + out.string() +
