@@ -8,7 +8,8 @@ experiment (data/reference/spheric_test2_kleefsman/, t = 0 at door release; benc
 The run has no door: the water is released at rest at t = 0.
 
 Metrics (each against the experiment with the same rule applied to both curves):
-  P1_arrival_s   first time P1 exceeds 500 Pa (experiment 0.393 s)
+  P1_arrival_s   first time after 0.05 s that P1 exceeds 500 Pa (experiment 0.393 s; the sample at t = 0
+                 is the initial hydrostatic pressure guess of the still dry box's wall particles)
   P1_mean_err    mean P1 over 0.6-1.2 s / the experiment's - 1 (the quasi-steady load after the impact)
   P1_peak_err    peak P1 over 0.3-0.6 s / the experiment's - 1 (reported: a peak depends on the sensor
                  area and on the resolution, and scatters between repeats of the experiment)
@@ -84,7 +85,8 @@ def main():
     ts, te = sim["time_s"], p_exp["t_s"]
     t_end = min(ts[-1], args.t_end)
 
-    arr_sim, arr_exp = first_above(ts, sim["P1"], 500.0), first_above(te, p_exp["P1_Pa"], 500.0)
+    # From 0.05 s: the sample at t = 0 holds the initial (hydrostatic) pressure guess of the dry box.
+    arr_sim, arr_exp = first_above(ts, sim["P1"], 500.0, 0.05), first_above(te, p_exp["P1_Pa"], 500.0, 0.05)
     mean_sim, mean_exp = mean_between(ts, sim["P1"], 0.6, 1.2), mean_between(te, p_exp["P1_Pa"], 0.6, 1.2)
     peak_sim, peak_exp = max_between(ts, sim["P1"], 0.3, 0.6), max_between(te, p_exp["P1_Pa"], 0.3, 0.6)
     p5_sim, p5_exp = first_above(ts, sim["P5"], 500.0, 0.5), first_above(te, p_exp["P5_Pa"], 500.0, 0.5)

@@ -481,9 +481,10 @@ TableSchema<ProbeSpec> probe_keys() {
                              "particles averaged with its wetted neighbours within radius_m), impulse [N s/m in 2D] "
                              "(time integral of the force on probe.body over every step, one column per component), "
                              "kinetic_energy [J/m in 2D, J in 3D] (sum of m |u|^2 / 2 over the whole fluid, m = rho "
-                             "l0^d; position_m and radius_m are not used), water_height [m] (a wave gauge: the height "
-                             "along -gravity of the highest fluid particle within radius_m of the probe point "
-                             "horizontally, plus l0/2; 0 with none).")
+                             "l0^d; position_m and radius_m are not used), water_height [m] (a wave gauge: the top of "
+                             "the continuous water column over the probe point, horizontally within radius_m, "
+                             "counted up from the probe's height with gaps of at most 2 l0, plus l0/2; spray above "
+                             "a gap does not count; 0 when dry).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),

@@ -4,8 +4,10 @@
 
 #include "run/probe_kinds/probe_kind.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace mpsfsi::probe_kinds {
 
@@ -60,15 +62,18 @@ class FrontXProbe final : public ProbeKind<Dim> {
   int up_ = Dim - 1;  ///< the height axis
 };
 
-/// water_height: a wave gauge. The height (along -gravity; the last axis without gravity) of the
-/// highest fluid particle whose horizontal distance (across gravity) from the probe point is within
-/// radius_m, plus l0/2 (the particle's top: the free surface above the top row of centres);
-/// 0 with no fluid over the gauge [m]. With the floor at height 0 it is the water depth there.
+/// water_height: a wave gauge. Over the probe point (horizontally within radius_m; the height is
+/// along -gravity, the last axis without gravity) the fluid particles are taken from the probe's
+/// own height upwards as long as each is within 2 l0 above the one below it (the first within 2 l0
+/// of the probe's height): the top of the continuous water column, plus l0/2 (the particle's top,
+/// the free surface above the top row of centres). Spray and droplets above a gap do not count, as
+/// they do not for a wire or capacitance gauge. 0 with no water at the gauge [m]. With the probe at
+/// the floor (height 0) it is the water depth there.
 template <int Dim>
 class WaterHeightProbe final : public ProbeKind<Dim> {
  public:
   explicit WaterHeightProbe(const ProbeSetup<Dim>& s)
-      : ProbeKind<Dim>(s, "m"), half_l0_(0.5 * s.scene.particle_spacing_m) {
+      : ProbeKind<Dim>(s, "m"), l0_(s.scene.particle_spacing_m) {
     for (int a = 0; a < Dim; ++a)
       if (std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(a)]) >
           std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(up_)]))
@@ -77,19 +82,29 @@ class WaterHeightProbe final : public ProbeKind<Dim> {
   void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
     const auto x = ps[ps.position];
     const Range fluid = ps.range(Kind::Fluid);
-    const Real lowest = -std::numeric_limits<Real>::infinity();
     const Real r2 = this->radius2();
-    const Real top = reduce_max(fluid.begin, fluid.end, [&](Index i) {
+    std::vector<Real> heights;  // serial gather: the column holds few particles
+    for (Index i = fluid.begin; i < fluid.end; ++i) {
       Vec<Dim> d = this->separation(this->position_, x[i]);
       d[up_] = 0;  // horizontal distance only
-      return d.squaredNorm() < r2 ? x[i][up_] : lowest;
-    });
-    out.push_back(std::isfinite(top) ? top + half_l0_ : 0.0);
+      if (d.squaredNorm() < r2) heights.push_back(x[i][up_]);
+    }
+    std::sort(heights.begin(), heights.end());
+    const Real gap = 2 * l0_;
+    Real top = this->position_[up_];
+    bool wet = false;
+    for (const Real h : heights) {
+      if (h < top) continue;   // below the gauge's base
+      if (h - top > gap) break;  // a gap: what lies above is spray
+      top = h;
+      wet = true;
+    }
+    out.push_back(wet ? top + 0.5 * l0_ : 0.0);
   }
 
  private:
   int up_ = Dim - 1;  ///< the height axis
-  Real half_l0_ = 0;
+  Real l0_ = 0;
 };
 
 }  // namespace mpsfsi::probe_kinds

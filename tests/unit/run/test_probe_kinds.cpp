@@ -102,8 +102,8 @@ TEST(ProbeKinds, SamplingBeforeBindIsAnError) {
 }
 
 // water_height, a wave gauge: over a block of water of depth h (top row of centres at h - l0/2) it
-// reads h, beside the block 0; the height axis follows gravity (y in 2D, z in 3D, y in a 3D scene
-// with gravity along -y).
+// reads h, not the droplet above it, beside the block 0; the height axis follows gravity (y in 2D,
+// z in 3D, y in a 3D scene with gravity along -y).
 namespace {
 
 template <int Dim>
@@ -111,6 +111,10 @@ void expect_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
   const Real l0 = 0.01;
   ParticleSystem<Dim> ps;
   ps.add_particles(Kind::Fluid, fill_box<Dim>(Vec<Dim>::Zero(), L, l0), 0);
+  // A droplet 3 l0 above the column's top (a gap of 2.5 l0 between centres): spray, not water.
+  Vec<Dim> drop = 0.5 * L;
+  drop[up] = L[up] + 2 * l0;
+  ps.add_particles(Kind::Fluid, std::vector<Vec<Dim>>{drop}, 0);
   ps.sort_by_kind();
   Scene s;
   s.dimension = Dim;
