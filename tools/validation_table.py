@@ -554,9 +554,11 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   steps (Cli.APeriodicSlabStaysTheSameInEveryLayer). The 3D cantilever beam converges with a measured
   order 1.6–1.8 like the 2D plate (+18.2 / +8.9 / +5.5 / +3.9 % at H/l0 = 4 / 6 / 8 / 10,
   extrapolated +0.5 ± 4.2 %), but its finest affordable run (13 000 particles, 98 000 sub-steps, 11
-  min on one core) misses the 3 % target that the 2D plate reaches at H/l0 = 20. SPHERIC test 2 (one
-  resolution so far, l0 = 34.4 mm, 16 layers of water against SPHERIC's 30; the tank with two wall
-  layers: with one, the impact on the back wall at 4.5 m/s pushed particles through the floor edge):
+  min on one core) misses the 3 % target that the 2D plate reaches at H/l0 = 20. SPHERIC test 2 (the row:
+  l0 = 34.4 mm, 16 layers of water against SPHERIC's 30; the tank with two wall layers: with one, the
+  impact on the back wall at 4.5 m/s pushed particles through the floor edge; at 45.8 / 39.3 / 34.4 mm
+  in the study section: the P1 mean −20.5 / −12.4 / +9.4 %, crossing zero, so no order; the P1
+  arrival +0.079 / +0.071 / +0.031 s; H4 RMS 0.109 / 0.028 / 0.027 of its largest height):
   the P1 arrival, the P1 load after the impact and H4 meet the suggested bands; H2 follows the
   experiment to 1.05 s and then reads about 0.09 m high (not yet investigated; the gauge counts only
   water connected to the column, spray above a 2 l0 gap does not count), so H2 misses its band
