@@ -120,6 +120,18 @@ def wall_pressure(out, rows):
                        "within the experiment's 2.5–97.5 % band once digitised)", met=d3 is not None and abs(d3) <= 0.1)
 
 
+def plate_run_cells(rs):
+    """l0, particles and steps cells of the oscillating-plate tool's rows (one per H/l0)."""
+    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
+                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps")
+
+
+def period_extrapolation(out):
+    """(extrapolated period error [%], measured order) printed by validate_oscillating_plate.py."""
+    return (search(r"extrapolated to l0 -> 0 .*?period [0-9.]+ \+- [0-9.]+ s \(([-+0-9.]+) %", out),
+            search(r"extrapolated to l0 -> 0 .*?period .*?measured order ([0-9.]+)\)", out))
+
+
 def dam_break_vs_2d(out, rows):
     """A 3D dam break (side walls, or a periodic slab) against the experiment and the 2D run at its l0."""
     r = rows["dam_break_front"][0]
@@ -137,9 +149,7 @@ def dam_break_vs_2d(out, rows):
 def plate_vs_2d(out, rows):
     rs = rows["oscillating_plate"]
     m = re.search(r"(PASS|FAIL): period ([-+0-9.]+) % from the 2D run at H/l0 = (\d+) \(tolerance ([0-9.]+) %\)", out)
-    fin = rs[-1]
-    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
-                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps",
+    return dict(**plate_run_cells(rs),
                 error=f"period {m.group(2) if m else '–'} % from the 2D plane-strain run at the same l0 (period "
                       f"{joined(rs, 'period_err_pct', '+.1f')} % against Euler–Bernoulli, plane strain)",
                 target=f"period within {m.group(4) if m else '2'} % of the 2D run (a free-sided plate would be 8.2 % shorter)",
@@ -148,11 +158,9 @@ def plate_vs_2d(out, rows):
 
 def oscillating_beam_3d(out, rows):
     rs = rows["oscillating_plate"]
-    ext = search(r"extrapolated to l0 -> 0 .*?period [0-9.]+ \+- [0-9.]+ s \(([-+0-9.]+) %", out)
-    order = search(r"extrapolated to l0 -> 0 .*?period .*?measured order ([0-9.]+)\)", out)
+    ext, order = period_extrapolation(out)
     fin = rs[-1]
-    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
-                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps",
+    return dict(**plate_run_cells(rs),
                 error=f"period {joined(rs, 'period_err_pct', '+.1f')} % against Euler–Bernoulli T = 0.2768 s (beam, E) "
                       f"(extrapolated {f(ext, '+.1f')} %, measured order {f(order, '.2f')}); amplitude "
                       f"{joined(rs, 'amp_err_pct', '+.1f')} %",
@@ -176,12 +184,10 @@ def spheric2(out, rows):
 
 def oscillating_plate(out, rows):
     rs = rows["oscillating_plate"]
-    ext = search(r"extrapolated to l0 -> 0 .*?period [0-9.]+ \+- [0-9.]+ s \(([-+0-9.]+) %", out)
-    order = search(r"extrapolated to l0 -> 0 .*?period .*?measured order ([0-9.]+)\)", out)
+    ext, order = period_extrapolation(out)
     hg = search(r"hourglass control .*shift ([-+0-9.]+) %", out)
     fin = rs[-1]
-    return dict(l0=joined(rs, "l0_m", ".3g") + " (H/l0 = " + " / ".join(r["H_over_l0"] for r in rs) + ")",
-                particles=ints(rs, "particles_solid") + " solid", steps=ints(rs, "substeps") + " sub-steps",
+    return dict(**plate_run_cells(rs),
                 error=f"period {joined(rs, 'period_err_pct', '+.1f')} % against T = 0.254 s (extrapolated {f(ext, '+.1f')} %, "
                       f"measured order {f(order, '.2f')}); "
                       f"amplitude {joined(rs, 'amp_err_pct', '+.1f')} % against V_f c0/ω; hourglass control shifts T by "

@@ -33,6 +33,14 @@ struct PeriodicAxes {
     return d;
   }
 
+  /// b - a through the nearest image (the plain difference without periodic axes). The pair loops
+  /// use NeighborList::separation / SolidReference::separation, which test one stored bool instead
+  /// of the three periods (measured: +7 % on the 2D dam break when each pair tested any()).
+  template <int Dim>
+  [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& a, const Vec<Dim>& b) const {
+    return any() ? minimum_image<Dim>(b - a) : Vec<Dim>(b - a);
+  }
+
   /// x moved into [lo, lo + P) along every periodic axis.
   template <int Dim>
   [[nodiscard]] Vec<Dim> wrap(Vec<Dim> x) const {

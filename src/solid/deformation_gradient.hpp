@@ -36,7 +36,7 @@ inline Mat<Dim> reference_gradient(const SolidReference<Dim>& ref, std::span<con
 /// through the nearest periodic image (the plain difference without periodic axes, bit for bit).
 template <int Dim>
 inline Mat<Dim> position_gradient(const SolidReference<Dim>& ref, std::span<const Vec<Dim>> x, Index k) {
-  if (!ref.periodic.any()) return reference_gradient<Dim>(ref, x, k);
+  if (!ref.wraps) return reference_gradient<Dim>(ref, x, k);
   const Index b = ref.solid.begin;
   const Vec<Dim> xi = x[b + k];
   Mat<Dim> S = Mat<Dim>::Zero();

@@ -20,6 +20,7 @@ SolidReference<Dim> build_solid_reference(std::span<const Vec<Dim>> X, std::span
                                           const Weight& weight, Real min_rcond, const PeriodicAxes& periodic) {
   SolidReference<Dim> ref;
   ref.periodic = periodic;
+  ref.wraps = periodic.any();
   ref.solid = solid;
   ref.volume_m3 = particle_volume<Dim>(l0);
   const Index n = solid.size();

@@ -36,11 +36,13 @@ struct SolidReference {
   std::vector<Real> weight_sum;      ///< n0_i = sum_j w_ij (reference number density of i)
   Real volume_m3 = 0;                ///< V_i = l0^d (per metre of span in 2D: m^2)
   PeriodicAxes periodic;             ///< periodic axes of the domain: bonds through the nearest image
+  bool wraps = false;                ///< periodic.any(), the one test of the bond loops
 
   /// x_j - x_i of a bond (positions only), through the nearest periodic image.
   [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& xi, const Vec<Dim>& xj) const {
-    const Vec<Dim> d = xj - xi;
-    return periodic.any() ? periodic.minimum_image<Dim>(d) : d;
+    if (!wraps) [[likely]]
+      return xj - xi;
+    return periodic.minimum_image<Dim>(xj - xi);
   }
 
   [[nodiscard]] Index size() const { return solid.size(); }

@@ -11,6 +11,17 @@
 
 namespace mpsfsi::probe_kinds {
 
+/// The height axis of a scene: the one gravity points along (its largest component among y, z),
+/// the last axis when there is no gravity (front_x, water_height).
+template <int Dim>
+int height_axis(const Scene& scene) {
+  int up = Dim - 1;
+  for (int a = 0; a < Dim; ++a)
+    if (std::abs(scene.gravity_m_s2[static_cast<std::size_t>(a)]) > std::abs(scene.gravity_m_s2[static_cast<std::size_t>(up)]))
+      up = a;
+  return up;
+}
+
 /// velocity: mean velocity of the fluid particles within radius_m of the probe point, one column per
 /// component (NAME_x, NAME_y[, NAME_z]); 0 with no fluid particle in range [m/s].
 template <int Dim>
@@ -41,12 +52,7 @@ class VelocityProbe final : public ProbeKind<Dim> {
 template <int Dim>
 class FrontXProbe final : public ProbeKind<Dim> {
  public:
-  explicit FrontXProbe(const ProbeSetup<Dim>& s) : ProbeKind<Dim>(s, "m") {
-    for (int a = 1; a < Dim; ++a)
-      if (std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(a)]) >
-          std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(up_)]))
-        up_ = a;
-  }
+  explicit FrontXProbe(const ProbeSetup<Dim>& s) : ProbeKind<Dim>(s, "m"), up_(height_axis<Dim>(s.scene)) {}
   void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
     const auto x = ps[ps.position];
     const Range fluid = ps.range(Kind::Fluid);
@@ -59,7 +65,7 @@ class FrontXProbe final : public ProbeKind<Dim> {
   }
 
  private:
-  int up_ = Dim - 1;  ///< the height axis
+  int up_;  ///< the height axis
 };
 
 /// water_height: a wave gauge. Over the probe point (horizontally within radius_m; the height is
@@ -73,12 +79,7 @@ template <int Dim>
 class WaterHeightProbe final : public ProbeKind<Dim> {
  public:
   explicit WaterHeightProbe(const ProbeSetup<Dim>& s)
-      : ProbeKind<Dim>(s, "m"), l0_(s.scene.particle_spacing_m) {
-    for (int a = 0; a < Dim; ++a)
-      if (std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(a)]) >
-          std::abs(s.scene.gravity_m_s2[static_cast<std::size_t>(up_)]))
-        up_ = a;
-  }
+      : ProbeKind<Dim>(s, "m"), up_(height_axis<Dim>(s.scene)), l0_(s.scene.particle_spacing_m) {}
   void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
     const auto x = ps[ps.position];
     const Range fluid = ps.range(Kind::Fluid);
@@ -103,7 +104,7 @@ class WaterHeightProbe final : public ProbeKind<Dim> {
   }
 
  private:
-  int up_ = Dim - 1;  ///< the height axis
+  int up_;  ///< the height axis
   Real l0_ = 0;
 };
 

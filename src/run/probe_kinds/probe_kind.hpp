@@ -112,7 +112,7 @@ class ProbeKind {
   [[nodiscard]] Real radius2() const { return radius_ * radius_; }
   /// b - a through the nearest periodic image (the plain difference without periodic axes).
   [[nodiscard]] Vec<Dim> separation(const Vec<Dim>& a, const Vec<Dim>& b) const {
-    return periodic_.any() ? periodic_.minimum_image<Dim>(b - a) : Vec<Dim>(b - a);
+    return periodic_.separation<Dim>(a, b);
   }
   [[nodiscard]] bool near(const Vec<Dim>& x) const { return separation(position_, x).squaredNorm() < radius2(); }
 
@@ -144,8 +144,7 @@ class MaterialPoint {
   [[nodiscard]] FieldHandle<Vec<Dim>> reference() const { return reference_; }
   /// Solid particle i (of the body, if one is named) belongs to the point.
   [[nodiscard]] bool contains(std::int32_t body_i, const Vec<Dim>& X_i) const {
-    const Vec<Dim> d = periodic_.any() ? periodic_.minimum_image<Dim>(X_i - X0_) : Vec<Dim>(X_i - X0_);
-    return (body_ < 0 || body_i == body_) && d.squaredNorm() < radius_ * radius_;
+    return (body_ < 0 || body_i == body_) && periodic_.separation<Dim>(X0_, X_i).squaredNorm() < radius_ * radius_;
   }
   /// Mean displacement x - X of its particles, and their count (0 without the solid model).
   [[nodiscard]] std::pair<Vec<Dim>, Index> displacement(const ParticleSystem<Dim>& ps) const {
@@ -159,7 +158,7 @@ class MaterialPoint {
       Sum v = Sum::Zero();
       if (contains(b[i], X[i])) {
         // x - X through the nearest periodic image (x wraps at a periodic face, X does not).
-        v.template head<Dim>() = periodic_.any() ? periodic_.minimum_image<Dim>(x[i] - X[i]) : Vec<Dim>(x[i] - X[i]);
+        v.template head<Dim>() = periodic_.separation<Dim>(X[i], x[i]);
         v[Dim] = 1;
       }
       return v;
