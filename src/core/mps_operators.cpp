@@ -65,7 +65,7 @@ ReferenceDensity lattice_reference_density(Real l0, const Weight& w) {
                                 std::to_string(l0) + ", re = " + std::to_string(w.re) + ")");
   // Sum over the integer offsets o != 0 of the ideal lattice with |o| l0 < re.
   const int m = static_cast<int>(std::ceil(w.re / l0));
-  Real n = 0, r2w = 0, count = 0;
+  Real n = 0, r2w = 0, count = 0, wr = 0;
   std::array<int, Dim> o{};
   o.fill(-m);
   while (true) {
@@ -80,6 +80,7 @@ ReferenceDensity lattice_reference_density(Real l0, const Weight& w) {
       const Real wij = w.value(rr);
       n += wij;
       r2w += rr * rr * wij;
+      wr -= w.derivative(rr) * rr;
       count += 1;
     }
     int a = 0;
@@ -90,7 +91,7 @@ ReferenceDensity lattice_reference_density(Real l0, const Weight& w) {
     }
     if (a == Dim) break;
   }
-  return {n, n > 0 ? r2w / n : 0, count};
+  return {n, n > 0 ? r2w / n : 0, count, n > 0 ? wr / (Dim * n) : 0};
 }
 
 template <int Dim>
@@ -100,16 +101,17 @@ ReferenceDensity particle_reference_density(std::span<const Vec<Dim>> x, const N
     throw std::invalid_argument("particle_reference_density: particle " + std::to_string(i) +
                                 " or neighbour list does not match the " + std::to_string(x.size()) +
                                 " positions");
-  Real n = 0, r2w = 0, count = 0;
+  Real n = 0, r2w = 0, count = 0, wr = 0;
   for (const Index j : nl[i]) {
     const Real rr = nl.separation<Dim>(x[i], x[j]).norm();
-    if (rr >= w.re) continue;
+    if (rr >= w.re || !(rr > 0)) continue;
     const Real wij = w.value(rr);
     n += wij;
     r2w += rr * rr * wij;
+    wr -= w.derivative(rr) * rr;
     count += 1;
   }
-  return {n, n > 0 ? r2w / n : 0, count};
+  return {n, n > 0 ? r2w / n : 0, count, n > 0 ? wr / (Dim * n) : 0};
 }
 
 // ---- number density --------------------------------------------------------------------------------

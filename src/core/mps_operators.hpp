@@ -24,6 +24,11 @@ struct ReferenceDensity {
   Real n0 = 0;              ///< reference particle number density  n0 = sum_j w_ij
   Real lambda0 = 0;         ///< Laplacian normaliser  lambda0 = sum_j r_ij^2 w_ij / sum_j w_ij  [m^2]
   Real neighbor_count = 0;  ///< reference number of neighbours within re  N0
+  /// K = -(1/(d n0)) sum_j w'(r_ij) r_ij: the relative change of n per unit compressive volumetric
+  /// strain of a uniform compression, n = n0 (1 - K dV/V) to first order (a uniaxial compression gives
+  /// the same on the lattice). 1.417 in 2D and 1.073 in 3D for the Koshizuka-Oka kernel at re = 2.1 l0:
+  /// the number density is not a volume, and a density target set from a strain must carry K.
+  Real strain_sensitivity = 0;
 };
 
 /// n0, lambda0, N0 of an interior particle of the ideal square (2D) / cubic (3D) lattice of

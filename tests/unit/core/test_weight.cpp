@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using namespace mpsfsi;
@@ -164,4 +165,62 @@ TEST(ReferenceDensity, SizeMismatchThrows) {
   std::vector<Real> out(16);
   EXPECT_THROW(number_density<2>(x, nl, w, {0, 17}, out), std::invalid_argument);
   EXPECT_THROW(lattice_reference_density<2>(0.0, w), std::invalid_argument);
+}
+
+// The strain sensitivity K of the number density is what a compression does to n: scale the ideal
+// lattice by (1 - e), uniformly or along one axis, and measure n directly (no derivative of w used):
+//   uniform:  (n - n0)/n0 = K d e,   uniaxial: (n - n0)/n0 = K e   (dV/V = -d e or -e),
+// to first order in e (e = 1e-6 here, so the central difference is exact to ~1e-9). The values of the
+// Koshizuka-Oka kernel at re = 2.1 l0 by hand, K = sum(re/r) / (d sum(re/r - 1)) over the shells:
+//   2D: r = 1, sqrt 2, 2 (4 each): 2.1 (4 + 2.828 + 2) / (2 (18.54 - 12)) = 1.417
+//   3D: r = 1, sqrt 2, sqrt 3, 2 (6, 12, 8, 6): 2.1 x 22.10 / (3 (46.42 - 32)) = 1.073
+template <int Dim>
+Real measured_strain_response(const Weight& w, Real l0, Real e, bool uniaxial) {
+  const int m = static_cast<int>(std::ceil(w.re / l0)) + 1;
+  Real n = 0;
+  std::array<int, Dim> o{};
+  o.fill(-m);
+  while (true) {
+    Vec<Dim> r;
+    bool zero = true;
+    for (int a = 0; a < Dim; ++a) {
+      const Real s = (!uniaxial || a == 0) ? 1 - e : 1;
+      r[a] = o[static_cast<std::size_t>(a)] * l0 * s;
+      zero = zero && o[static_cast<std::size_t>(a)] == 0;
+    }
+    if (!zero && r.norm() < w.re) n += w.value(r.norm());
+    int a = 0;
+    for (; a < Dim; ++a) {
+      auto& oa = o[static_cast<std::size_t>(a)];
+      if (++oa <= m) break;
+      oa = -m;
+    }
+    if (a == Dim) break;
+  }
+  return n;
+}
+
+template <int Dim>
+void expect_strain_sensitivity(WeightFunction f, Real re_l0, Real by_hand) {
+  const Real l0 = 0.01, e = 1e-6;
+  const Weight w{f, re_l0 * l0};
+  const auto ref = lattice_reference_density<Dim>(l0, w);
+  for (const bool uniaxial : {false, true}) {
+    const Real dn = (measured_strain_response<Dim>(w, l0, e, uniaxial) - measured_strain_response<Dim>(w, l0, -e, uniaxial)) /
+                    (2 * ref.n0);
+    const Real volumetric = uniaxial ? e : Dim * e;
+    EXPECT_NEAR(dn / volumetric, ref.strain_sensitivity, 1e-6 * ref.strain_sensitivity)
+        << "dim " << Dim << " re " << re_l0 << (uniaxial ? " uniaxial" : " uniform");
+  }
+  if (by_hand > 0) {
+    EXPECT_NEAR(ref.strain_sensitivity, by_hand, 5e-4);
+  }
+}
+
+TEST(ReferenceDensity, StrainSensitivityIsTheMeasuredResponseOfNToACompression) {
+  expect_strain_sensitivity<2>(WeightFunction::KoshizukaOka, 2.1, 1.417);
+  expect_strain_sensitivity<3>(WeightFunction::KoshizukaOka, 2.1, 1.073);
+  expect_strain_sensitivity<2>(WeightFunction::KoshizukaOka, 3.1, 0);
+  expect_strain_sensitivity<2>(WeightFunction::Lee, 2.1, 0);
+  expect_strain_sensitivity<3>(WeightFunction::Lee, 2.1, 0);
 }

@@ -521,6 +521,37 @@ TEST(GoldenFluid, PpeSourcesMatchTheirFormulas) {
   }
 }
 
+// With the equation-of-state offset eps_i (the incremental compressibility's n = n0 (1 + eps_i)),
+// the density terms measure n from n0 (1 + eps_i): mixed RHS_i = ... - gamma (rho/dt^2)((n*_i - n0)/n0
+// - eps_i), HS + ECS with n_i - n0 (1 + eps_i). A fluid already at its equation-of-state density and at
+// rest (div = Dn = 0) has no source: the pressure it holds is not pushed further.
+TEST(GoldenFluid, PpeSourcesMeasureTheDensityFromTheEquationOfState) {
+  const std::vector<PpeRole> roles = {PpeRole::Inner, PpeRole::Surface, PpeRole::Boundary, PpeRole::Excluded};
+  const std::vector<Real> div = {-31.0, 12.0, 7.5, 3.0}, n_star = {6.61, 6.40, 6.52, 6.3};
+  const std::vector<Real> dn_star = {4.1, -2.0, -0.7, 1.0}, n_k = {6.58, 6.45, 6.49, 6.3}, dn_k = {-3.3, 1.2, 2.9, 0.5};
+  const std::vector<Real> eps = {2e-3, -1e-3, 4e-3, 1e-2};
+  const Real n0 = 6.54, rho = 998.0, dt = 4e-4, gamma = 0.01;
+  std::vector<Real> mixed(4, -1.0), hs(4, -1.0);
+  mixed_source(roles, div, n_star, n0, rho, dt, gamma, mixed, eps);
+  hs_ecs_source(roles, dn_star, n_k, dn_k, n0, rho, dt, hs, eps);
+  for (Index i = 0; i < 4; ++i) {
+    const bool unknown = roles[i] == PpeRole::Inner || roles[i] == PpeRole::Boundary;
+    const Real m = unknown ? (1 - gamma) * rho / dt * div[i] - gamma * rho / (dt * dt) * ((n_star[i] - n0) / n0 - eps[i]) : 0.0;
+    const Real dev = n_k[i] - n0 * (1 + eps[i]);
+    const Real h = unknown ? -(rho / (n0 * dt)) * (dn_star[i] + std::abs(dev) / n0 * dn_k[i] + std::abs(dn_k[i]) * dt / n0 * dev / dt)
+                           : 0.0;
+    EXPECT_NEAR(mixed[i], m, kRel * std::abs(m)) << i;
+    EXPECT_NEAR(hs[i], h, kRel * std::abs(h)) << i;
+  }
+  const std::vector<Real> zero(4, 0.0), at_eos = {n0 * (1 + eps[0]), n0, n0 * (1 + eps[2]), n0};
+  mixed_source(roles, zero, at_eos, n0, rho, dt, gamma, mixed, eps);
+  hs_ecs_source(roles, zero, at_eos, zero, n0, rho, dt, hs, eps);
+  for (Index i = 0; i < 4; ++i) {
+    EXPECT_NEAR(mixed[i], 0.0, 1e-9 * rho / (dt * dt)) << i;
+    EXPECT_EQ(hs[i], 0.0) << i;
+  }
+}
+
 // p_e = sum_j w_ej (p_j + rho g.(x_e - x_j)) / sum_j w_ej over j with a PPE pressure (Inner,
 // Surface, Boundary), clamped at 0 when asked; Isolated -> 0; every other particle untouched.
 TEST(GoldenFluid, ExcludedPressureExtrapolationMatchesItsFormula) {
