@@ -248,6 +248,23 @@ def wedge_slab(out, rows):
                 met=all(v is not None and abs(v) <= 3 for v in finest))
 
 
+def water_hammer(out, rows):
+    rs = rows["water_hammer"]
+    by = {d: [r for r in rs if r["dim"] == d] for d in ("2", "3")}
+
+    def errs(key, d):
+        return " / ".join(pct(num(r[key]), "+.2f") for r in by[d])
+    finest = [num(by[d][-1]["plate_err"]) for d in ("2", "3") if by[d]]
+    return dict(l0=joined(by["2"], "l0_m", ".3g"), particles=ints(by["2"], "particles") + " (2D) / " + ints(by["3"], "particles") + " (3D)",
+                steps=ints(by["2"], "steps"), wall_s=[num(r["wall_s"]) for r in by["2"] + by["3"]],
+                error="plate pressure (mean 0.3–1.2 ms) / ρcV − 1: 2D " + errs("plate_err", "2") + " %, 3D " + errs("plate_err", "3")
+                      + " %; floor after the reflection / 2ρcV − 1: 2D " + errs("floor_err", "2") + " %, 3D " + errs("floor_err", "3")
+                      + " %; front at mid-depth late by 2D " + errs("arrival_err", "2") + " %, 3D " + errs("arrival_err", "3")
+                      + " % of (H/2)/c (about 2 l0 / c: first order)",
+                target="plate pressure within 2 % of Joukowsky's ρcV = 1.50 MPa at the finest l0, 2D and 3D",
+                met=len(finest) == 2 and all(v is not None and abs(v) <= 0.02 for v in finest))
+
+
 def wedge_rows(material):
     path = os.path.join(mt.ROOT, "out", "validation", "wedge", "wedge_validation.csv")
     with open(path) as fh:
@@ -377,6 +394,8 @@ CASES = [
     ("wedge_steel", "mild-steel wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("steel"), "wedge"),
     ("wedge_tin", "tin wedge", "validate_wedge.py", ["--material", "all", "--optional-l0", "0.00333333"], wedge("tin"), "wedge"),
     ("gate", "elastic gate (Antoci et al. 2007), 0.4 s", "validate_gate.py", ["--l0", "0.0025", "0.00166667", "0.00125"], gate, "gate"),
+    ("water_hammer", "1D water hammer: a rigid plate hits water at 1 m/s (Joukowsky), 2D and 3D, periodic sides, 0–1.2 ms",
+     "validate_water_hammer.py", [], water_hammer, "water_hammer"),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

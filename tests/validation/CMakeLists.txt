@@ -152,6 +152,19 @@ add_test(NAME validation.elastic_gate
                  --l0 0.00166667 ${mpsfsi_plot_arg})
 set_tests_properties(validation.elastic_gate PROPERTIES LABELS "validation;long" TIMEOUT 2400)
 
+# 1D water hammer (tests/validation/water_hammer_{2d,3d}.toml; tools/validate_water_hammer.py): a rigid
+# plate hits still water at 1 m/s, periodic sides, no gravity. The projection PPE with the incremental
+# compressibility of the wedge scenes must give Joukowsky's rho c V = 1.50 MPa under the plate (mean over
+# 0.3-1.2 ms, before the floor's reflection is back) within 2 %, in 2D and in 3D (a column 8 l0 x 8 l0),
+# at l0 = 20 mm (about 5 s + 30 s, one thread). Measured +0.6 % (2D) and +0.5 % (3D); before the fix of
+# the mixed source's density target (fluid/ppe_source.hpp) the pressure grew behind the front, to
+# 2.8 rho c V at 0.8 ms.
+add_test(NAME validation.water_hammer
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_water_hammer.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/water_hammer --l0 0.02 --threads 1 ${mpsfsi_plot_arg})
+set_tests_properties(validation.water_hammer PROPERTIES LABELS validation TIMEOUT 300)
+
 # Rigid wedge entering still water at 30 m/s (deadrise 10 deg; examples/wedge/rigid.toml) at the
 # scene's l0 = 10 mm (130 000 particles, 340 steps, one thread, about 2 min). Checks the keel pressure
 # (mean p_A over 0.3-2 ms) within 10 % of Wagner's analytic (pi/2) rho V^2 / tan beta = 8.02 MPa
