@@ -265,6 +265,25 @@ def water_hammer(out, rows):
                 met=len(finest) == 2 and all(v is not None and abs(v) <= 0.02 for v in finest))
 
 
+def solitary_wave(out, rows):
+    rs = rows["solitary_wave"]
+
+    def conv(label):
+        m = re.search(rf"^{re.escape(label)}: (.*)$", out, re.M)
+        return m.group(1).strip() if m else "–"
+    finest = num(rs[-1]["celerity_err"])
+    return dict(l0=joined(rs, "l0_m", ".3g") + " (h/l0 = " + " / ".join(r["h_over_l0"] for r in rs) + ")",
+                particles=ints(rs, "particles"), steps=ints(rs, "steps"), wall_s=[num(r["wall_s"]) for r in rs],
+                error="celerity (crest 0.6 → 2.6 m) / √(g(h+H)) − 1: " + conv("celerity / c - 1")
+                      + "; crest at 0.6 m / H − 1: " + conv("crest at 0.6 m / H - 1")
+                      + "; crest loss 0.6 → 2.6 m: " + conv("crest at 2.6 m / crest at 0.6 m - 1")
+                      + "; shape RMS at 0.6 m / H: " + conv("shape RMS at 0.6 m / H")
+                      + "; wave volume at 0.6 m / (2H/k) − 1: " + conv("wave volume at 0.6 m / (2H/k) - 1"),
+                target="celerity within 2 % of √(g(h+H)) at the finest l0 (issue 18); crest height, its loss, shape "
+                       "and volume reported",
+                met=finest is not None and abs(finest) <= 0.02)
+
+
 def wedge_rows(material):
     path = os.path.join(mt.ROOT, "out", "validation", "wedge", "wedge_validation.csv")
     with open(path) as fh:
@@ -396,6 +415,8 @@ CASES = [
     ("gate", "elastic gate (Antoci et al. 2007), 0.4 s", "validate_gate.py", ["--l0", "0.0025", "0.00166667", "0.00125"], gate, "gate"),
     ("water_hammer", "1D water hammer: a rigid plate hits water at 1 m/s (Joukowsky), 2D and 3D, periodic sides, 0–1.2 ms",
      "validate_water_hammer.py", [], water_hammer, "water_hammer"),
+    ("solitary_wave", "solitary wave from a Goring piston, H = 0.0343 m on h = 0.114 m (seed 001), 2D, 0–3.4 s",
+     "validate_solitary_wave.py", [], solitary_wave, "solitary_wave"),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

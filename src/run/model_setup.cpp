@@ -3,6 +3,7 @@
 
 #include "core/lattice.hpp"
 #include "run/build_particles.hpp"
+#include "run/motion_laws.hpp"
 
 #include <cmath>
 #include <optional>
@@ -63,7 +64,16 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
       continue;
     }
     const Vec<Dim> v = to_vec<Dim>(body.velocity_m_s);
-    solid->prescribe_velocity(whole_body, [v](Real) { return v; });
+    if (body.motion_law.law == "constant") {
+      solid->prescribe_velocity(whole_body, [v](Real) { return v; });
+      continue;
+    }
+    // A moving wall or wavemaker: velocity_m_s plus the law's ds/dt along its axis (run/motion_laws.hpp).
+    Real g = 0;
+    for (const Real gc : scene.gravity_m_s2) g += gc * gc;
+    const TranslationLaw law(body.motion_law, std::sqrt(g));
+    const Vec<Dim> axis = to_vec<Dim>(body.motion_law.axis);
+    solid->prescribe_velocity(whole_body, [v, axis, law](Real t) { return Vec<Dim>(v + law.velocity_m_s(t) * axis); });
   }
   for (std::size_t c = 0; c < scene.constraints.size(); ++c) {
     const ConstraintSpec& cs = scene.constraints[c];

@@ -71,6 +71,28 @@ enum class BodyKind { Fluid, Solid, Wall };
 /// prescribed and fixed bodies; the material only sets their mass.
 enum class BodyMotion { Free, Prescribed, Fixed };
 
+/// A prescribed translation law of a rigid body (motion = "prescribed", issue 18; run/motion_laws.hpp):
+/// the body moves with velocity_m_s + axis ds/dt, s(t) its displacement along the unit `axis`.
+///   constant         s = 0 (the body moves with velocity_m_s alone)
+///   solitary_piston  Goring (1978): the piston follows the depth-mean velocity of a solitary wave of
+///                    height wave_height_m on water_depth_m, ds/dt = c eta / (h + eta) at the piston
+///   regular_piston   first-order waves of height wave_height_m and period wave_period_s: a sine of
+///                    stroke S = H / (H/S)_Biesel, ramped in over ramp_periods periods
+///   table            s(t) read from the CSV file `file` (time_s, displacement_m), linear in between
+/// Every law starts at start_time_s (s = 0 before).
+struct MotionLawSpec {
+  std::string law = "constant";
+  Point axis{1, 0, 0};       ///< direction of s (normalised by the parser)
+  Real wave_height_m = 0;    ///< H
+  Real water_depth_m = 0;    ///< h, still water at the wavemaker
+  Real wave_period_s = 0;    ///< T (regular_piston)
+  Real ramp_periods = 2;     ///< regular_piston: the stroke is ramped in over this many periods
+  Real start_time_s = 0;     ///< the law's t = 0
+  std::string file;          ///< table: CSV path (stored absolute)
+  std::vector<std::array<Real, 2>> table;  ///< table: (t [s], s [m]) rows read from `file`
+  friend bool operator==(const MotionLawSpec&, const MotionLawSpec&) = default;
+};
+
 struct BodySpec {
   std::string name;
   BodyKind kind = BodyKind::Fluid;
@@ -78,6 +100,7 @@ struct BodySpec {
   Point velocity_m_s{};  ///< initial velocity
   std::string material;  ///< solid material preset or name of a [material.NAME] table; empty for fluid/wall
   BodyMotion motion = BodyMotion::Free;  ///< solid only
+  MotionLawSpec motion_law;              ///< motion = prescribed: the translation law added to velocity_m_s
   std::string panels = "both";  ///< wedge: "right" keeps only the half x > keel_x of a symmetric scene
   /// Initial velocity field added to velocity_m_s: "uniform" (nothing added) or "cantilever_mode1"
   /// (solid only: first bending mode of a cantilever clamped at x = mode_clamp_x_m, transverse along

@@ -212,6 +212,7 @@ class Parser {
   void check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const;
   void resolve_round(BodySpec& b, const toml::table& t, const std::string& path) const;
   void load_stl(BodySpec& b, const toml::table& t, const std::string& path) const;
+  void resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path) const;
   const toml::node& node_or_table(const toml::table& t, const std::string& key) const {
     const toml::node* n = t.get(key);
     return n ? *n : static_cast<const toml::node&>(t);
@@ -569,6 +570,7 @@ Scene Parser::build(const toml::table& root) {
       if (b.shape.type == ShapeSpec::Type::Cylinder || b.shape.type == ShapeSpec::Type::Sphere)
         resolve_round(b, t, "body." + std::to_string(i));
       if (b.shape.type == ShapeSpec::Type::Stl) load_stl(b, t, "body." + std::to_string(i));
+      if (b.motion_law.law != "constant") resolve_motion_law(b, t, "body." + std::to_string(i));
       scene.bodies.push_back(b);
       body_tables_.push_back(&t);
     }
@@ -711,6 +713,54 @@ void Parser::load_stl(BodySpec& b, const toml::table& t, const std::string& path
          path + ".file: '" + s.file + "' (in metres, after translate_m): " + problem + "; expected " + expected, expected);
   s.min_m = lo;
   s.max_m = hi;
+}
+
+void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path) const {
+  MotionLawSpec& m = b.motion_law;
+  Real norm2 = 0;
+  for (int a = 0; a < dim_; ++a) norm2 += m.axis[a] * m.axis[a];
+  if (!(norm2 > 0) || !std::isfinite(norm2))
+    fail(node_or_table(t, "motion_axis"), path + ".motion_axis",
+         path + ".motion_axis: the direction of the motion has zero length; expected a non-zero vector", "a non-zero vector");
+  for (int a = 0; a < 3; ++a) m.axis[a] = a < dim_ ? m.axis[a] / std::sqrt(norm2) : 0;
+  if (m.law != "table") return;
+  // The table: relative to the scene file's folder, kept absolute (as an STL file).
+  std::filesystem::path file(m.file);
+  if (file.is_relative()) file = std::filesystem::path(file_).parent_path() / file;
+  m.file = std::filesystem::absolute(file).lexically_normal().string();
+  const std::string expected =
+      "a CSV file with a header line and rows time_s, displacement_m (times increasing, at least two rows)";
+  const toml::node& where = node_or_table(t, "motion_file");
+  auto bad = [&](const std::string& what) {
+    fail(where, path + ".motion_file", path + ".motion_file: '" + m.file + "' " + what + "; expected " + expected, expected);
+  };
+  std::ifstream in(m.file);
+  if (!in) bad("cannot be opened");
+  m.table.clear();
+  std::string line;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (!header) {  // the first non-comment line names the columns
+      header = true;
+      continue;
+    }
+    std::string cells_text = line;
+    std::replace(cells_text.begin(), cells_text.end(), ',', ' ');
+    std::istringstream cells(cells_text);
+    Real tt = 0, ss = 0;
+    std::string extra;
+    if (!(cells >> tt >> ss) || (cells >> extra))
+      bad("line " + std::to_string(number) + " is not two numbers (time_s, displacement_m): '" + line + "'");
+    if (!std::isfinite(tt) || !std::isfinite(ss)) bad("line " + std::to_string(number) + " holds a value that is not finite");
+    if (!m.table.empty() && !(tt > m.table.back()[0]))
+      bad("line " + std::to_string(number) + ": time " + std::to_string(tt) + " s does not increase");
+    m.table.push_back({tt, ss});
+  }
+  if (m.table.size() < 2) bad("holds " + std::to_string(m.table.size()) + " data row(s)");
 }
 
 Box Parser::occupied_box(const BodySpec& b) const {

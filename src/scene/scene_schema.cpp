@@ -443,11 +443,48 @@ TableSchema<BodySpec> body_keys() {
                   .only_when("kind", {"solid"}),
               choice<S>("motion", &S::motion,
                         {{"free", BodyMotion::Free}, {"prescribed", BodyMotion::Prescribed}, {"fixed", BodyMotion::Fixed}},
-                        "Solid: free (elastic), prescribed (rigid, every particle moves with velocity_m_s for the "
-                        "whole run) or fixed (rigid and held in place: a fixed obstacle whose fluid force the coupling "
+                        "Solid: free (elastic), prescribed (rigid, every particle moves with velocity_m_s plus "
+                        "the motion_law for the whole run: a moving wall or a wavemaker) or fixed (rigid and held in place: a fixed obstacle whose fluid force the coupling "
                         "and the force probes give); no elastic forces are computed for prescribed and fixed bodies, "
                         "the material only sets the mass.")
                   .only_when("kind", {"solid"}),
+              text_choice<S>("motion_law", [](auto& b) -> auto& { return b.motion_law.law; },
+                             {"constant", "solitary_piston", "regular_piston", "table"},
+                             "Prescribed motion: the translation s(t) along motion_axis added to velocity_m_s: "
+                             "constant (none), solitary_piston (Goring 1978: a piston wavemaker making a solitary "
+                             "wave), regular_piston (first-order regular waves, stroke from the Biesel transfer "
+                             "function, ramped in) or table (s(t) from the CSV motion_file).")
+                  .only_when("motion", {"prescribed"})
+                  .omit_when_default(),
+              vector<S>("motion_axis", [](auto& b) -> auto& { return b.motion_law.axis; }, "",
+                        "Prescribed motion law: the direction of the translation s(t) (normalised; a piston "
+                        "wavemaker moves along +x).")
+                  .only_when("motion_law", {"solitary_piston", "regular_piston", "table"}),
+              number<S>("wave_height_m", [](auto& b) -> auto& { return b.motion_law.wave_height_m; }, "m",
+                        bounds::gt(0), "Piston wavemaker: the target wave height H.")
+                  .require()
+                  .only_when("motion_law", {"solitary_piston", "regular_piston"}),
+              number<S>("water_depth_m", [](auto& b) -> auto& { return b.motion_law.water_depth_m; }, "m",
+                        bounds::gt(0), "Piston wavemaker: the still-water depth h at the piston.")
+                  .require()
+                  .only_when("motion_law", {"solitary_piston", "regular_piston"}),
+              number<S>("wave_period_s", [](auto& b) -> auto& { return b.motion_law.wave_period_s; }, "s",
+                        bounds::gt(0), "Regular waves: the period T (the wavenumber from omega^2 = g k tanh(k h)).")
+                  .require()
+                  .only_when("motion_law", {"regular_piston"}),
+              number<S>("ramp_periods", [](auto& b) -> auto& { return b.motion_law.ramp_periods; }, "",
+                        bounds::ge(0), "Regular waves: the stroke is ramped in with a half cosine over this many "
+                        "periods (0: at once, with a start-up transient).")
+                  .only_when("motion_law", {"regular_piston"}),
+              number<S>("motion_start_s", [](auto& b) -> auto& { return b.motion_law.start_time_s; }, "s",
+                        bounds::ge(0), "Prescribed motion law: the time at which the law starts (s = 0 before).")
+                  .only_when("motion_law", {"solitary_piston", "regular_piston", "table"}),
+              text<S>("motion_file", [](auto& b) -> auto& { return b.motion_law.file; },
+                      "Motion table: CSV file (relative to the scene file's folder) with a header line and rows "
+                      "time_s, displacement_m (times increasing, at least two rows); s(t) is linear between rows "
+                      "and constant after the last.")
+                  .require()
+                  .only_when("motion_law", {"table"}),
               text_choice<S>("initial_velocity", &S::initial_velocity, {"uniform", "cantilever_mode1"},
                              "Initial velocity field added to velocity_m_s: uniform (none) or cantilever_mode1 (solid: "
                              "first bending mode of a cantilever along x, transverse velocity along y; Gray et al. 2001).")
@@ -479,7 +516,7 @@ TableSchema<ProbeSpec> probe_keys() {
               // The probe kinds: each name is a class of src/run/probe_kinds/ in probe_kind_table.cpp.
               text_choice<S>("quantity", &S::quantity,
                              {"pressure", "velocity", "displacement", "force", "front_x", "deflection", "strain",
-                              "max_pressure", "impulse", "kinetic_energy", "water_height"},
+                              "max_pressure", "impulse", "kinetic_energy", "water_height", "wave_gauge"},
                              "Sampled quantity: pressure [Pa] (mean over fluid and wall particles within radius_m), "
                              "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
                              "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
@@ -495,12 +532,16 @@ TableSchema<ProbeSpec> probe_keys() {
                              "l0^d; position_m and radius_m are not used), water_height [m] (a wave gauge: the top of "
                              "the continuous water column over the probe point, horizontally within radius_m, "
                              "counted up from the probe's height with gaps of at most 2 l0, plus l0/2; spray above "
-                             "a gap does not count; 0 when dry).")
+                             "a gap does not count; 0 when dry), wave_gauge [m] (the water height over the probe point "
+                             "from the particles' volume: sum of l0^d W over that continuous column, W a Hann window "
+                             "over the horizontal axes of half-width max(2, round(radius_m / l0)) l0 with integral 1: "
+                             "exact on the lattice, and smooth in time where water_height moves in steps of l0).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
                         "Averaging radius (front_x: half-height of the band; water_height: horizontal radius of "
-                        "the gauge); 0 means 1.5 l0."),
+                        "the gauge; wave_gauge: the window's half-width, rounded to a whole number >= 2 of l0); 0 "
+                        "means 1.5 l0."),
               text<S>("body", &S::body,
                       "force, impulse, max_pressure (required): the wall or solid body the fluid pushes on; pressure "
                       "(optional): a solid body the probe is attached to, position_m then being a reference (t = 0) "

@@ -165,6 +165,19 @@ add_test(NAME validation.water_hammer
                  --out ${CMAKE_CURRENT_BINARY_DIR}/water_hammer --l0 0.02 --threads 1 ${mpsfsi_plot_arg})
 set_tests_properties(validation.water_hammer PROPERTIES LABELS validation TIMEOUT 300)
 
+# Solitary wave from a Goring piston (examples/waves/solitary_wave.toml; tools/validate_solitary_wave.py;
+# issue 18): H = 0.0343 m on h = 0.114 m at h / l0 = 15 (10 000 particles, 6 800 steps, about 3 min on
+# one thread). The crest's celerity between the gauges at 0.6 and 2.6 m within 2 % of the Boussinesq
+# solitary wave's sqrt(g (h + H)) = 1.206 m/s (the issue's band), and the crest at 0.6 m within 10 % of
+# the H the piston makes (Goring 1978): a wrong law, sign or stroke misses both by far. Measured -0.3 %
+# and +2.0 %.
+add_test(NAME validation.solitary_wave_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_solitary_wave.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/solitary_wave --h-over-l0 15 --threads 1
+                 --height-tolerance 0.1 ${mpsfsi_plot_arg})
+set_tests_properties(validation.solitary_wave_coarse PROPERTIES LABELS validation TIMEOUT 900)
+
 # Rigid wedge entering still water at 30 m/s (deadrise 10 deg; examples/wedge/rigid.toml) at the
 # scene's l0 = 10 mm (130 000 particles, 340 steps, one thread, about 2 min). Checks the keel pressure
 # (mean p_A over 0.3-2 ms) within 10 % of Wagner's analytic (pi/2) rho V^2 / tan beta = 8.02 MPa

@@ -2,6 +2,11 @@
 // Flow probe kinds: the mean fluid velocity at a point and the surge front.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
 #include "run/probe_kinds/probe_kind.hpp"
 
 #include <algorithm>
@@ -106,6 +111,59 @@ class WaterHeightProbe final : public ProbeKind<Dim> {
  private:
   int up_;  ///< the height axis
   Real l0_ = 0;
+};
+
+/// wave_gauge: the water height over the probe point from the particles' volume, smooth in time and
+/// exact on the lattice (issue 18):
+///   h = sum_i V_i W(d_i),  V_i = l0^d,  W = prod over the horizontal axes of w1(d_a),
+///   w1(d) = cos^2(pi d / (2 a)) / a  for |d| < a  (a Hann window of half-width a, integral 1),
+/// over the fluid particles of the continuous water column above the probe's height (the column of
+/// water_height: from the probe's height up while each particle is within 2 l0 of the one below, over
+/// the window; spray above a gap does not count), d_i the horizontal offsets. a = m l0 with
+/// m = max(2, round(radius_m / l0)): shifted Hann windows at spacing a/m sum to m exactly (constant
+/// overlap-add), so on a lattice of N full rows h = N l0 wherever the gauge sits, and the reading does
+/// not jump by l0 when a particle crosses the surface (as the top-particle gauge does). [m]; 0 when dry.
+template <int Dim>
+class WaveGaugeProbe final : public ProbeKind<Dim> {
+ public:
+  explicit WaveGaugeProbe(const ProbeSetup<Dim>& s)
+      : ProbeKind<Dim>(s, "m"), up_(height_axis<Dim>(s.scene)), l0_(s.scene.particle_spacing_m) {
+    half_width_ = std::max(2.0, std::round(s.radius / l0_)) * l0_;
+  }
+  void sample(const ParticleSystem<Dim>& ps, Real, std::vector<Real>& out) const override {
+    const auto x = ps[ps.position];
+    const Range fluid = ps.range(Kind::Fluid);
+    const Real a = half_width_, base = this->position_[up_];
+    std::vector<std::pair<Real, Real>> column;  // (height, V W) of the particles in the window; serial: few
+    for (Index i = fluid.begin; i < fluid.end; ++i) {
+      const Vec<Dim> d = this->separation(this->position_, x[i]);
+      Real w = 1;
+      for (int ax = 0; ax < Dim && w > 0; ++ax) {
+        if (ax == up_) continue;
+        if (std::abs(d[ax]) >= a) w = 0;
+        else {
+          const Real c = std::cos(std::numbers::pi * d[ax] / (2 * a));
+          w *= c * c / a;
+        }
+      }
+      if (w > 0 && x[i][up_] >= base) column.emplace_back(x[i][up_], w);
+    }
+    std::sort(column.begin(), column.end());
+    const Real gap = 2 * l0_;
+    Real top = base, h = 0, volume = 1;
+    for (int ax = 0; ax < Dim; ++ax) volume *= l0_;
+    for (const auto& [y, w] : column) {
+      if (y - top > gap) break;  // spray above a gap
+      top = std::max(top, y);
+      h += volume * w;
+    }
+    out.push_back(h);
+  }
+
+ private:
+  int up_;
+  Real l0_ = 0;
+  Real half_width_ = 0;
 };
 
 }  // namespace mpsfsi::probe_kinds

@@ -42,6 +42,7 @@ constexpr ProbeKindEntry<Dim> kTable[] = {
     {"impulse", make<ImpulseProbe<Dim>, Dim>},
     {"kinetic_energy", make<KineticEnergyProbe<Dim>, Dim>},
     {"water_height", make<WaterHeightProbe<Dim>, Dim>},
+    {"wave_gauge", make<WaveGaugeProbe<Dim>, Dim>},
 };
 
 }  // namespace

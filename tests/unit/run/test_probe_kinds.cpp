@@ -141,3 +141,74 @@ TEST(ProbeKinds, WaterHeightGaugeReadsTheDepthAndZeroWhereDry) {
   expect_gauge_reads_depth<3>(Vec<3>(0.3, 0.1, 0.23), {0, 0, -9.81}, 2);
   expect_gauge_reads_depth<3>(Vec<3>(0.3, 0.19, 0.05), {0, -9.81, 0}, 1);
 }
+
+// wave_gauge: the volume gauge reads the depth N l0 of a lattice block exactly wherever it sits
+// between the particle columns (the Hann windows' constant overlap-add), ignores the droplet above a
+// gap, reads 0 beside the block; on a surface that steps down by one row across the window it reads
+// the window-weighted mean, and it changes continuously (not by l0) when the top particle moves.
+namespace {
+
+template <int Dim>
+void expect_wave_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
+  const Real l0 = 0.01;
+  ParticleSystem<Dim> ps;
+  ps.add_particles(Kind::Fluid, fill_box<Dim>(Vec<Dim>::Zero(), L, l0), 0);
+  Vec<Dim> drop = 0.5 * L;
+  drop[up] = L[up] + 2 * l0;
+  ps.add_particles(Kind::Fluid, std::vector<Vec<Dim>>{drop}, 0);
+  ps.sort_by_kind();
+  Scene s;
+  s.dimension = Dim;
+  s.particle_spacing_m = l0;
+  s.gravity_m_s2 = g;
+  s.fluid = FluidSpec{};
+  Point beside{};
+  for (int a = 0; a < Dim; ++a) beside[static_cast<std::size_t>(a)] = a == up ? 0.0 : 0.5 * L[a];
+  beside[0] = L[0] + 0.1;
+  for (const Real offset : {0.0, 0.13, 0.5, 0.77}) {  // the gauge between the columns, in l0
+    Point over{};
+    for (int a = 0; a < Dim; ++a) over[static_cast<std::size_t>(a)] = a == up ? 0.0 : 0.5 * L[a] + offset * l0;
+    s.probes = {ProbeSpec{"H", "wave_gauge", over, 0.03, 0, ""}, ProbeSpec{"dry", "wave_gauge", beside, 0.03, 0, ""}};
+    const ProbeSampler<Dim> sampler(s, ps);
+    EXPECT_EQ(sampler.columns()[0].unit, "m");
+    const auto v = sampler.sample(ps, 0.0);
+    ASSERT_EQ(v.size(), 2u);
+    EXPECT_NEAR(v[0], L[up], 1e-12) << "offset " << offset;
+    EXPECT_EQ(v[1], 0.0);
+  }
+}
+
+}  // namespace
+
+TEST(ProbeKinds, WaveGaugeReadsTheDepthExactlyAnywhereOnTheLattice) {
+  expect_wave_gauge_reads_depth<2>(Vec<2>(0.3, 0.17), {0, -9.81, 0}, 1);
+  expect_wave_gauge_reads_depth<3>(Vec<3>(0.3, 0.1, 0.23), {0, 0, -9.81}, 2);
+}
+
+TEST(ProbeKinds, WaveGaugeMovesContinuouslyWithTheTopParticle) {
+  const Real l0 = 0.01;
+  Scene s;
+  s.dimension = 2;
+  s.particle_spacing_m = l0;
+  s.gravity_m_s2 = {0, -9.81, 0};
+  s.fluid = FluidSpec{};
+  s.probes = {ProbeSpec{"H", "wave_gauge", {0.155, 0, 0}, 0.02, 0, ""}};  // window half-width 2 l0
+  Real previous = 0;
+  for (int k = 0; k <= 10; ++k) {
+    // A 0.1 m deep block whose top particle over the gauge column x = 0.155 m is lifted by k/10 l0:
+    // the volume does not change, so neither does the reading (a top-particle gauge jumps by l0/2).
+    ParticleSystem<2> ps;
+    auto x = fill_box<2>(Vec<2>::Zero(), Vec<2>(0.3, 0.1), l0);
+    for (auto& p : x)
+      if (std::abs(p.x() - 0.155) < 1e-9 && std::abs(p.y() - 0.095) < 1e-9) p.y() += 0.1 * k * l0;
+    ps.add_particles(Kind::Fluid, x, 0);
+    ps.sort_by_kind();
+    const ProbeSampler<2> sampler(s, ps);
+    const Real h = sampler.sample(ps, 0.0)[0];
+    EXPECT_NEAR(h, 0.1, 1e-12) << k;
+    if (k > 0) {
+      EXPECT_NEAR(h, previous, 1e-12);
+    }
+    previous = h;
+  }
+}

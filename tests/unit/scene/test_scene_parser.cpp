@@ -261,7 +261,9 @@ TEST(SceneParser, ResolvedTomlRoundTrips) {
                                           kSource + "/examples/oscillating_plate/scene.toml",
                                           kSource + "/examples/cantilever_static/scene.toml",
                                           kSource + "/examples/clamped_plate/scene.toml",
-                                          kSource + "/examples/elastic_gate/scene.toml"};
+                                          kSource + "/examples/elastic_gate/scene.toml",
+                                          kSource + "/examples/waves/solitary_wave.toml",
+                                          good("moving_wall_table_2d.toml")};
   for (const auto& f : files) {
     SCOPED_TRACE(f);
     const Scene a = parse_scene_file(f, {"simulation.end_time_s=0.123456789012345678"});
@@ -279,6 +281,30 @@ TEST(SceneParser, ResolvedTomlRoundTrips) {
   // Keys that do not apply (tank keys for a box, material for fluid) are not written.
   EXPECT_EQ(m.resolved_toml.find("wall_layers"), std::string::npos);
   EXPECT_EQ(m.resolved_toml.find("material"), std::string::npos);
+}
+
+// A motion table is read from its CSV (relative to the scene's folder, comment lines skipped, header
+// skipped), the axis normalised; the wavemaker's keys land in MotionLawSpec.
+TEST(SceneParser, MotionLawsAreReadIntoTheBody) {
+  const Scene s = parse_scene_file(good("moving_wall_table_2d.toml"));
+  const MotionLawSpec& m = s.bodies[1].motion_law;
+  EXPECT_EQ(m.law, "table");
+  ASSERT_EQ(m.table.size(), 3u);
+  EXPECT_EQ(m.table[1][0], 0.5);
+  EXPECT_EQ(m.table[1][1], 0.1);
+  EXPECT_EQ(m.start_time_s, 0.2);
+  EXPECT_EQ(m.axis[0], 1.0);
+  const Scene w = parse_scene_file(kSource + "/examples/waves/solitary_wave.toml",
+                                   {"body.2.motion_axis=[3.0, 4.0]"});
+  const MotionLawSpec& p = w.bodies[2].motion_law;
+  EXPECT_EQ(p.law, "solitary_piston");
+  EXPECT_EQ(p.wave_height_m, 0.0343);
+  EXPECT_EQ(p.water_depth_m, 0.114);
+  EXPECT_NEAR(p.axis[0], 0.6, 1e-15);
+  EXPECT_NEAR(p.axis[1], 0.8, 1e-15);
+  // A prescribed body without a law keeps the resolved text of the scenes written before the laws.
+  const Scene r = parse_scene_file(kSource + "/examples/wedge/rigid.toml");
+  EXPECT_EQ(r.resolved_toml.find("motion_law"), std::string::npos);
 }
 
 // Reals survive the text round trip bit for bit (shortest round-trip formatting).
