@@ -734,6 +734,9 @@ void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::st
   auto bad = [&](const std::string& what) {
     fail(where, path + ".motion_file", path + ".motion_file: '" + m.file + "' " + what + "; expected " + expected, expected);
   };
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(m.file, ec)) bad("is not a readable file");
+  if (std::filesystem::file_size(m.file, ec) > (std::uintmax_t{64} << 20)) bad("is larger than 64 MiB");
   std::ifstream in(m.file);
   if (!in) bad("cannot be opened");
   m.table.clear();
