@@ -562,19 +562,22 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   a measured order: the solid cases (orders 1.7–2.0), the dam-break front against Koshizuka & Oka's
   MPS curve (projection order 2.4, extrapolated RMS 0.022; weakly compressible 2.9, 0.057), the
   Lobovsky impact time at S3 (projection order 1.9, extrapolated 0.006 ± 0.038 in T), the wedge
-  deflections (aluminium w_B order 3.0 over 10 / 6.67 / 5 mm, 10.24 ± 0.17 mm, the 3.33 mm run 0.8 %
-  from the 5 mm one; tin order 2.4; steel 4.2, outside the asymptotic range) and the rigid wedge force
-  (order 2.2, 229 ± 3, +5 % on the modified Wagner value). At their limit rather than converging:
+  deflections (since the density-target fix of the compressible PPE, 2026-12-21, docs/fluid.md §5 and
+  docs/coupling.md §8: aluminium w_B 10.86 / 10.08 / 9.69 mm at 10 / 6.67 / 5 mm, order 1.0, extrapolated
+  8.5 ± 1.5 mm, below the published 9.4–10.6 mm and the analytic 11.1 mm: converging, but to a value
+  the references do not support, open; steel order 2.1, 3.55 ± 0.26 mm against the beam's 3.72; tin
+  12.73 / 12.12 / 12.04 mm, order 4.6, outside the asymptotic range; the 3.33 mm aluminium run, 1.2 M
+  particles, was not repeated after the fix). At their limit rather than converging:
   the hydrostatic floor pressure (projection −1.2 / −0.7 / −0.7 % at 40 / 25 / 20 mm: the free-surface
   wiggles after 1 s; weakly compressible within ±0.15 %, the metric's noise), the keel pressures
-  (within ±1.5 % at every l0), the dam-break front against the experiment (both models go to the
-  0.30 that KO's own MPS curve keeps from it: the 2D inviscid model, not resolution). Not converging,
-  open (issue 16 stays open): the p_C peak and passage mean of the elastic wedges, now on a 30 mm
-  sensor at every l0 against the reference on the same sensor (36.2 / 40.5 / 25.4 / 26.8 MPa against
-  25.5 at 10 / 6.67 / 5 / 3.33 mm; the pressure reaches the panel ahead of the contact line, earlier
-  the stiffer the water, and the root's peak moves with the compressibility, docs/coupling.md §4b; the late
-  instability at 3.33 mm after the metrics' window is the pressure wave reflected by the tank floor,
-  §4b), the gate's dx_max (±6 % between 2, 3 and 4 layers, both models; the weakly compressible gate
+  (aluminium −2.6 / −2.5 / −2.0 % of the semi-analytical curve), the rigid wedge force (205.3 / 208.9 /
+  208.3, −4 % of the modified Wagner value; before the fix 219–227, order 2.2, +5 %), the dam-break
+  front against the experiment (both models go to the 0.30 that KO's own MPS curve keeps from it: the
+  2D inviscid model, not resolution). Not converging, open (issue 16 stays open): the p_C peak and
+  passage mean of the elastic wedges, on a 30 mm sensor at every l0 against the reference on the same
+  sensor (aluminium 30.3 / 24.6 / 20.6 MPa against 25.5 at 10 / 6.67 / 5 mm; before the fix 36.2 /
+  40.5 / 25.4; the pressure reaches the panel ahead of the contact line, earlier the stiffer the water,
+  and the root's peak moves with the compressibility, docs/coupling.md §4b), the gate's dx_max (±6 % between 2, 3 and 4 layers, both models; the weakly compressible gate
   at 4 layers stopped at t = 0.334 s: a droplet left the domain's 0.5 m top and the retries chased it
   down to dt = 5.6e-9 s before an energy failure; a droplet leaving now stops the run at once with
   that diagnosis, docs/reliability.md, and with the domain raised to 1.5 m the run completes:

@@ -181,9 +181,9 @@ set_tests_properties(validation.solitary_wave_coarse PROPERTIES LABELS validatio
 # Rigid wedge entering still water at 30 m/s (deadrise 10 deg; examples/wedge/rigid.toml) at the
 # scene's l0 = 10 mm (130 000 particles, 340 steps, one thread, about 2 min). Checks the keel pressure
 # (mean p_A over 0.3-2 ms) within 10 % of Wagner's analytic (pi/2) rho V^2 / tan beta = 8.02 MPa
-# (Wagner 1932; measured +0.6 %) and F / (rho V^3 t) over 0.5-2 ms within 10 % of 217.5, the modified
+# (Wagner 1932; measured -3.5 %) and F / (rho V^3 t) over 0.5-2 ms within 10 % of 217.5, the modified
 # Wagner pressure of Zhao & Faltinsen 1993 integrated to its zero (tools/wedge_theory.py [calc];
-# measured 215.5, -0.9 %). 10 % separates the two theories: Wagner's flat-plate 249 is +14.5 % of
+# measured 205.3, -5.6 %; +0.6 % and 219.4 before the density-target fix of docs/fluid.md §5). 10 % separates the two theories: Wagner's flat-plate 249 is +14.5 % of
 # 217.5. The similarity solution's own force coefficient (Dobrovol'skaya 1969; Zhao & Faltinsen 1993
 # Table 1) was searched for and not found; only its Cp_max (77.85) is used (tools/wedge_theory.py).
 # The default absolute compressibility gives about 74 and a factor 2 in the coupling force 430: both fail.
@@ -214,19 +214,20 @@ set_tests_properties(validation.wedge_sensor_self_test PROPERTIES LABELS validat
 
 # Steel and tin wedges: no CTest. They are compared with the beam estimate above (band 20 % of it:
 # 15 % published aluminium spread + 5 % beam-model error on aluminium) in docs/validation.md at the
-# finest l0 (steel +8 %, tin -12 % at 5 mm); at l0 = 10 mm steel is +23 %, outside, because bending
+# finest l0 (steel +0.9 %, tin -13.3 % at 5 mm, since the density-target fix); at l0 = 10 mm steel is +18.6 %, because bending
 # is about 20 % too compliant at 4 layers across the panel (docs/solid.md), and the 6.67 mm runs
-# (steel +9 %, tin -11 %) take 10-20 min each: too long for this label.
+# (steel +5.4 %, tin -12.7 %) take 10-20 min each: too long for this label.
 
 # Aluminium wedge (examples/wedge/aluminium.toml, the README's main example) at l0 = 10 mm (4 layers
 # across the panel, one thread, about 2-3 min). Checks the keel plateau against the semi-analytical
 # hydroelastic p_A curve (../shared/data/elastic_wedge_water_entry/pressure_A_analytical.csv, window
-# mean over 0.3-2 ms, 6.41 MPa; measured +2 %) within 15 % of it: the published SPH of Oger 2010 lies
+# mean over 0.3-2 ms, 6.41 MPa; measured -2.6 %) within 15 % of it: the published SPH of Oger 2010 lies
 # 12 % below (Khayyer 2018 26 % below), the rigid value 8.02 MPa +25 % above, so the band separates
 # the hydroelastic drop from the rigid answer. And the mid-span deflection w_B(2.2 ms) within 15 % of
 # the analytic 11.1 mm (deflection_B_analytical.csv): the spread of the published particle results
-# about it (Fourey 2010 SPH-FEM 10.6 mm = -4.5 %, Li 2015 SPH-FEM 9.4 mm = -15 %). Measured 10.9 mm
-# (-1.5 %) at this l0, 10.2 mm (-8 %) at 6.7 and 5 mm. Before: 25 %.
+# about it (Fourey 2010 SPH-FEM 10.6 mm = -4.5 %, Li 2015 SPH-FEM 9.4 mm = -15 %). Measured 10.86 mm
+# (-2.1 %) and the keel -2.6 % at this l0; 10.08 / 9.69 mm (-9.2 / -12.7 %) at 6.67 / 5 mm since the
+# density-target fix (docs/fluid.md §5; before it 11.31 / 10.58 / 10.37 mm). Before: 25 %.
 add_test(NAME validation.wedge_aluminium_coarse
          COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_wedge.py
                  --binary $<TARGET_FILE:mpsfsi_app>
