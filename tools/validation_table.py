@@ -662,9 +662,16 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   affordable run (462 k particles, 44 min on 2 threads); 3 % needs h/l0 ≈ 17, about 4 h here, for
   the bending compliance that the 2D plate and the cantilever share. The aluminium wedge as a periodic slab
   (8 l0 thick, the tank halved to 3.6 m × 0.9 m in both runs to afford three l0) misses the 3 %
-  band: the slab's force per metre is 8–13 % below the 2D run's at all three l0 with no order, its
-  keel mean differs by +7 / −14 / −11 % (a noisy signal whose window mean changes sign), w_B(2.2 ms)
-  by −6.5 / −1.8 / −5.6 %. Measured, at 20 mm: the slab 16 l0 thick gives the 8 l0 figures to four
+  band: the slab's force per metre is 9–12 % below the 2D run's at all three l0 (−11.6 / −10.7 /
+  −8.6 % at 20 / 13.3 / 10 mm since the density-target fix of docs/fluid.md §5; before it −12.7 /
+  −13.1 / −8.0 %) with no clear order (0.2, 0.8), its keel mean differs by +7 / −14 / −12 % (a noisy
+  signal whose window mean changes sign), w_B(2.2 ms) by −4.2 / −1.1 / −4.2 %. The fluid–solid
+  machinery itself agrees in 3D and 2D where the flow has no jet: the 1D water hammer (a plate on
+  periodic water) gives ρcV within 0.5 % in both and the same to 0.1 % (row above), and a flat plate
+  0.32 m wide hitting a tank at 5 m/s (20 mm, rigid, the acoustic phase then the relief;
+  tests/validation/flat_plate_impact_{2d,slab}.toml) gives the same
+  impulse over the acoustic 0.5 ms in the slab as in 2D (ratio 1.000) and over 0–4 ms within 1.6 %. The
+  gap therefore sits in the wedge's hydrodynamic phase, where the jet runs along the panel. Measured, at 20 mm: the slab 16 l0 thick gives the 8 l0 figures to four
   digits (not the periodic faces), Falgout and HMIS the same (not the solver), β = 0.98 the same
   and no surface confirmation leaves the force gap at −7.9 % (not the free-surface test), the PPE
   Laplacian on re = 3.1 l0 in both runs leaves it at −12.7 % (not the Laplacian's support); the
@@ -679,9 +686,9 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   the wetted surface more in 3D. Neither the collision model nor the dynamic stabilisation makes
   it: with either off in both runs the force gap stays (−12.2 %, −13.0 %). The gradient kernel
   on re = 3.1 l0 in both runs (the pressure gradient and the fluid–solid pair force) narrows the
-  force gap from −12.7 % to −7.8 % (2D 151.1, slab 139.3), where the Laplacian's did not: the
-  cause of the stand-off is not found yet, and the pressure pair force at the solid (the sum form)
-  is the first suspect. The 3D gate
+  force gap from −12.7 % to −7.8 % (2D 151.1, slab 139.3), where the Laplacian's did not (these
+  at 20 mm are before the fix): the cause of the stand-off is not found yet; the sum-form pair force
+  near the solid remains the first suspect, for the wetted panel only (the flat plates above agree). The 3D gate
   is not run: the tank's width is not in our references, and at the 2D gate's l0 = 1.67 mm a
   0.1 m wide tank would hold 3·10⁵ fluid particles with the gate's sub-iterations (the 2D run
   takes 1 369 s for 7 500 particles).
