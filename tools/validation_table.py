@@ -669,7 +669,7 @@ Notes (what the figures mean; the measurements behind them are in the docs named
   machinery itself agrees in 3D and 2D where the flow has no jet: the 1D water hammer (a plate on
   periodic water) gives ρcV within 0.5 % in both and the same to 0.1 % (row above), and a flat plate
   0.32 m wide hitting a tank at 5 m/s (20 mm, rigid, the acoustic phase then the relief;
-  tests/validation/flat_plate_impact_{2d,slab}.toml) gives the same
+  tests/validation/flat_plate_impact_2d.toml and _slab.toml) gives the same
   impulse over the acoustic 0.5 ms in the slab as in 2D (ratio 1.000) and over 0–4 ms within 1.6 %. The
   gap therefore sits in the wedge's hydrodynamic phase, where the jet runs along the panel. Measured, at 20 mm: the slab 16 l0 thick gives the 8 l0 figures to four
   digits (not the periodic faces), Falgout and HMIS the same (not the solver), β = 0.98 the same
