@@ -8,7 +8,7 @@ there (--existing). The reference is the solitary wave of the Boussinesq equatio
 Goring 1978 eq. 3.13), independent of this code:
   eta(x, t) = H sech^2(k (c t - x) - chi),  k = sqrt(3 H / (4 h^3)),  c = sqrt(g (h + H)),
 chi = acosh(sqrt(500)) = 3.80 the phase at which the piston starts (eta = 0.2 % of H there).
-Metrics, from the wave gauges eta_0.6, eta_1.6, eta_2.6 (water_height probes, x from the piston's rest
+Metrics, from the wave gauges eta_0.6, eta_1.6, eta_2.6 (wave_gauge probes, x from the piston's rest
 face; eta = water height - h):
   celerity  (2.6 - 0.6) m / (t_crest(2.6) - t_crest(0.6)) against c (the crest times from a parabola
             through the three samples about each maximum); band 2 % (issue 18)

@@ -34,7 +34,7 @@ import mpsfsi_tools as mt  # noqa: E402
 SCENES = {2: os.path.join(mt.ROOT, "tests", "validation", "water_hammer_2d.toml"),
           3: os.path.join(mt.ROOT, "tests", "validation", "water_hammer_3d.toml")}
 LAYERS_3D = 8  # the 3D column's periods in x and z, in l0
-PLATE_LAYERS = 4  # the plate's thickness in l0 (2 layers, thinner than re = 2.1 l0, let the fluid see its dry side)
+PLATE_LAYERS = 4  # the plate's thickness in l0 (a plate of 2 l0, thinner than re = 2.1 l0, lets the fluid see its dry side)
 
 
 def overrides(dim, scene, l0, acoustic_courant, c):

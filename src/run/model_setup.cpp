@@ -72,7 +72,7 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
     Real g = 0;
     for (const Real gc : scene.gravity_m_s2) g += gc * gc;
     const TranslationLaw law(body.motion_law, std::sqrt(g));
-    const Vec<Dim> axis = to_vec<Dim>(body.motion_law.axis);
+    const Vec<Dim> axis = to_vec<Dim>(body.motion_law.axis).normalized();  // the parser checked |axis| > 0
     solid->prescribe_velocity(whole_body, [v, axis, law](Real t) { return Vec<Dim>(v + law.velocity_m_s(t) * axis); });
   }
   for (std::size_t c = 0; c < scene.constraints.size(); ++c) {

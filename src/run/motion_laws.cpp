@@ -11,8 +11,9 @@ namespace mpsfsi {
 Real linear_wavenumber(Real omega, Real h, Real g) {
   if (!(omega > 0) || !(h > 0) || !(g > 0))
     throw std::invalid_argument("linear_wavenumber: omega, depth and gravity must be positive");
-  // Start from the larger of the deep-water omega^2/g and the shallow-water omega/sqrt(g h): f(k) =
-  // g k tanh(k h) - omega^2 is increasing and concave, so Newton from the right converges monotonically.
+  // Start from the larger of the deep-water omega^2/g and the shallow-water omega/sqrt(g h) (both at
+  // or below the root, as tanh(x) < 1 and tanh(x) < x); f(k) = g k tanh(k h) - omega^2 is increasing, and
+  // Newton converges in a few steps from there (capped at 100).
   Real k = std::max(omega * omega / g, omega / std::sqrt(g * h));
   for (int it = 0; it < 100; ++it) {
     const Real th = std::tanh(k * h);
@@ -26,6 +27,10 @@ Real linear_wavenumber(Real omega, Real h, Real g) {
 }
 
 Real piston_height_to_stroke(Real kh) {
+  if (kh > 10) {  // the same ratio divided through by e^{2kh}: no overflow (-> 2 in deep water)
+    const Real e = std::exp(-2 * kh);
+    return 2 * (1 - e) * (1 - e) / (1 - e * e + 4 * kh * e);
+  }
   const Real s = std::sinh(kh);
   return 4 * s * s / (2 * kh + std::sinh(2 * kh));
 }

@@ -9,7 +9,7 @@
 //                    target wave, ds/dt = c eta / (h + eta), eta = H sech^2(theta),
 //                    theta = k (c t' - s) - chi,  k = sqrt(3 H / (4 h^3)),  c = sqrt(g (h + H)),
 //                    t' = t - start; chi = acosh(sqrt(1/0.002)) = 3.80, so the motion starts and
-//                    ends where eta = 0.2 % of H. Integrated once (RK4, 4 000 steps per motion),
+//                    ends where eta = 0.2 % of H. Integrated once (RK4, about 3 300 steps per motion),
 //                    s linear and ds/dt from the formula in between. Stroke ~ sqrt(16 H h / 3).
 //   regular_piston   first-order (Biesel 1951) piston: s = r(t') (S/2) sin(omega t'), omega = 2 pi/T,
 //                    k from omega^2 = g k tanh(k h), H/S = 4 sinh^2(kh) / (2 kh + sinh 2kh);

@@ -79,7 +79,7 @@ enum class BodyMotion { Free, Prescribed, Fixed };
 ///   regular_piston   first-order waves of height wave_height_m and period wave_period_s: a sine of
 ///                    stroke S = H / (H/S)_Biesel, ramped in over ramp_periods periods
 ///   table            s(t) read from the CSV file `file` (time_s, displacement_m), linear in between
-/// Every law starts at start_time_s (s = 0 before).
+/// Every law starts at start_time_s (before it the body moves with velocity_m_s alone).
 struct MotionLawSpec {
   std::string law = "constant";
   Point axis{1, 0, 0};       ///< direction of s (normalised by the parser)

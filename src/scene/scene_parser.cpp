@@ -212,7 +212,7 @@ class Parser {
   void check_polygon(const BodySpec& b, const toml::table& t, const std::string& path) const;
   void resolve_round(BodySpec& b, const toml::table& t, const std::string& path) const;
   void load_stl(BodySpec& b, const toml::table& t, const std::string& path) const;
-  void resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path) const;
+  void resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path, const Point& gravity) const;
   const toml::node& node_or_table(const toml::table& t, const std::string& key) const {
     const toml::node* n = t.get(key);
     return n ? *n : static_cast<const toml::node&>(t);
@@ -570,7 +570,7 @@ Scene Parser::build(const toml::table& root) {
       if (b.shape.type == ShapeSpec::Type::Cylinder || b.shape.type == ShapeSpec::Type::Sphere)
         resolve_round(b, t, "body." + std::to_string(i));
       if (b.shape.type == ShapeSpec::Type::Stl) load_stl(b, t, "body." + std::to_string(i));
-      if (b.motion_law.law != "constant") resolve_motion_law(b, t, "body." + std::to_string(i));
+      if (b.motion_law.law != "constant") resolve_motion_law(b, t, "body." + std::to_string(i), scene.gravity_m_s2);
       scene.bodies.push_back(b);
       body_tables_.push_back(&t);
     }
@@ -715,14 +715,23 @@ void Parser::load_stl(BodySpec& b, const toml::table& t, const std::string& path
   s.max_m = hi;
 }
 
-void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path) const {
+void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::string& path, const Point& gravity) const {
   MotionLawSpec& m = b.motion_law;
+  // The axis is kept as written (the resolved TOML must read back to the same scene, bit for bit);
+  // run/motion_laws normalises it where the body is set up.
   Real norm2 = 0;
   for (int a = 0; a < dim_; ++a) norm2 += m.axis[a] * m.axis[a];
   if (!(norm2 > 0) || !std::isfinite(norm2))
     fail(node_or_table(t, "motion_axis"), path + ".motion_axis",
          path + ".motion_axis: the direction of the motion has zero length; expected a non-zero vector", "a non-zero vector");
-  for (int a = 0; a < 3; ++a) m.axis[a] = a < dim_ ? m.axis[a] / std::sqrt(norm2) : 0;
+  if (m.law == "solitary_piston" || m.law == "regular_piston") {
+    Real g2 = 0;
+    for (const Real gc : gravity) g2 += gc * gc;
+    if (!(g2 > 0))
+      fail(node_or_table(t, "motion_law"), path + ".motion_law",
+           path + ".motion_law = \"" + m.law + "\" needs gravity (the wave's celerity and dispersion depend on g); "
+           "expected simulation.gravity_m_s2 with a non-zero component", "a scene with gravity");
+  }
   if (m.law != "table") return;
   // The table: relative to the scene file's folder, kept absolute (as an STL file).
   std::filesystem::path file(m.file);
@@ -736,14 +745,20 @@ void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::st
   };
   std::error_code ec;
   if (!std::filesystem::is_regular_file(m.file, ec)) bad("is not a readable file");
-  if (std::filesystem::file_size(m.file, ec) > (std::uintmax_t{64} << 20)) bad("is larger than 64 MiB");
-  std::ifstream in(m.file);
+  // Read at most 64 MiB, whatever size the file reports (files under /proc report 0 and never end).
+  constexpr std::size_t max_bytes = std::size_t{64} << 20;
+  std::ifstream in(m.file, std::ios::binary);
   if (!in) bad("cannot be opened");
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes) bad("is larger than 64 MiB");
+  std::istringstream lines(text);
   m.table.clear();
   std::string line;
   int number = 0;
   bool header = false;
-  while (std::getline(in, line)) {
+  while (std::getline(lines, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
@@ -757,7 +772,7 @@ void Parser::resolve_motion_law(BodySpec& b, const toml::table& t, const std::st
     Real tt = 0, ss = 0;
     std::string extra;
     if (!(cells >> tt >> ss) || (cells >> extra))
-      bad("line " + std::to_string(number) + " is not two numbers (time_s, displacement_m): '" + line + "'");
+      bad("line " + std::to_string(number) + " is not two numbers (time_s, displacement_m): '" + line.substr(0, 80) + "'");
     if (!std::isfinite(tt) || !std::isfinite(ss)) bad("line " + std::to_string(number) + " holds a value that is not finite");
     if (!m.table.empty() && !(tt > m.table.back()[0]))
       bad("line " + std::to_string(number) + ": time " + std::to_string(tt) + " s does not increase");

@@ -532,8 +532,8 @@ TableSchema<ProbeSpec> probe_keys() {
                              "l0^d; position_m and radius_m are not used), water_height [m] (a wave gauge: the top of "
                              "the continuous water column over the probe point, horizontally within radius_m, "
                              "counted up from the probe's height with gaps of at most 2 l0, plus l0/2; spray above "
-                             "a gap does not count; 0 when dry), wave_gauge [m] (the water height over the probe point "
-                             "from the particles' volume: sum of l0^d W over that continuous column, W a Hann window "
+                             "a gap does not count; 0 when dry), wave_gauge [m] (the same height from the particles' volume: "
+                             "the probe's height plus the sum of l0^d W over that continuous column, W a Hann window "
                              "over the horizontal axes of half-width max(2, round(radius_m / l0)) l0 with integral 1: "
                              "exact on the lattice, and smooth in time where water_height moves in steps of l0).")
                   .require(),

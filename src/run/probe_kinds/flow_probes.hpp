@@ -113,16 +113,17 @@ class WaterHeightProbe final : public ProbeKind<Dim> {
   Real l0_ = 0;
 };
 
-/// wave_gauge: the water height over the probe point from the particles' volume, smooth in time and
-/// exact on the lattice (issue 18):
+/// wave_gauge: the height of the water surface over the probe point, from the particles' volume, smooth
+/// in time and exact on the lattice (issue 18): the probe's height plus
 ///   h = sum_i V_i W(d_i),  V_i = l0^d,  W = prod over the horizontal axes of w1(d_a),
 ///   w1(d) = cos^2(pi d / (2 a)) / a  for |d| < a  (a Hann window of half-width a, integral 1),
 /// over the fluid particles of the continuous water column above the probe's height (the column of
 /// water_height: from the probe's height up while each particle is within 2 l0 of the one below, over
 /// the window; spray above a gap does not count), d_i the horizontal offsets. a = m l0 with
 /// m = max(2, round(radius_m / l0)): shifted Hann windows at spacing a/m sum to m exactly (constant
-/// overlap-add), so on a lattice of N full rows h = N l0 wherever the gauge sits, and the reading does
-/// not jump by l0 when a particle crosses the surface (as the top-particle gauge does). [m]; 0 when dry.
+/// overlap-add), so on a lattice of N full rows h = N l0 wherever the gauge sits (at least a window's
+/// half-width from a wall), and the reading does not jump by l0 when a particle crosses the surface (as
+/// the top-particle gauge does). [m], as water_height; 0 when dry.
 template <int Dim>
 class WaveGaugeProbe final : public ProbeKind<Dim> {
  public:
@@ -157,7 +158,7 @@ class WaveGaugeProbe final : public ProbeKind<Dim> {
       top = std::max(top, y);
       h += volume * w;
     }
-    out.push_back(h);
+    out.push_back(h > 0 ? base + h : 0.0);  // the surface's height, as water_height gives it
   }
 
  private:

@@ -66,6 +66,10 @@ TEST(MotionLaw, RegularPistonFollowsTheDispersionRelationAndBiesel) {
   EXPECT_NEAR(piston_height_to_stroke(1.0), 0.98180, 5e-5);
   EXPECT_NEAR(piston_height_to_stroke(1e-3) / 1e-3, 1.0, 1e-3);
   EXPECT_NEAR(piston_height_to_stroke(20.0), 2.0, 1e-6);
+  // Deep water without overflow (sinh^2 / sinh alone is inf / inf = NaN past kh ~ 355), and the two
+  // forms of the ratio agree where they meet.
+  EXPECT_NEAR(piston_height_to_stroke(400.0), 2.0, 1e-12);
+  EXPECT_NEAR(piston_height_to_stroke(10.0 + 1e-12), piston_height_to_stroke(10.0), 1e-12);
 
   MotionLawSpec m;
   m.law = "regular_piston";

@@ -300,8 +300,9 @@ TEST(SceneParser, MotionLawsAreReadIntoTheBody) {
   EXPECT_EQ(p.law, "solitary_piston");
   EXPECT_EQ(p.wave_height_m, 0.0343);
   EXPECT_EQ(p.water_depth_m, 0.114);
-  EXPECT_NEAR(p.axis[0], 0.6, 1e-15);
-  EXPECT_NEAR(p.axis[1], 0.8, 1e-15);
+  EXPECT_EQ(p.axis[0], 3.0);  // kept as written (normalised where the body is set up): the resolved
+  EXPECT_EQ(p.axis[1], 4.0);  // TOML reads back to the same scene bit for bit
+  EXPECT_EQ(without_origin(parse_scene_string(w.resolved_toml, "r.toml")), without_origin(w));
   // A prescribed body without a law keeps the resolved text of the scenes written before the laws.
   const Scene r = parse_scene_file(kSource + "/examples/wedge/rigid.toml");
   EXPECT_EQ(r.resolved_toml.find("motion_law"), std::string::npos);
