@@ -332,25 +332,20 @@ void MpsFluid<Dim>::assemble_pressure_equation(Real dt, FluidStepStats& stats) {
   // The incremental compressibility's equation of state: volumetric strain -alpha_c p, i.e.
   // n = n0 (1 + K alpha_c p) with K the number density's strain sensitivity (mps_operators.hpp). The
   // density terms of the source aim at that, not at n0 (ppe_source.hpp, mixed_source).
-  std::span<const Real> eos_strain;
-  if (incremental) {
-    const auto p_old = ps_[ps_.pressure];
-    const Real k = reference_.number_density.strain_sensitivity * params_.compressibility_1_pa;
-    eos_strain_.resize(ps_.size());
-    for_each_index(0, ps_.size(), [&](Index i) { eos_strain_[i] = k * p_old[i]; });
-    eos_strain = eos_strain_;
-  }
+  const auto p_old = ps_[ps_.pressure];
+  const std::span<const Real> eos_pressure = incremental ? std::span<const Real>(p_old.data(), p_old.size())
+                                                         : std::span<const Real>{};
+  const Real k_eos = reference_.number_density.strain_sensitivity * params_.compressibility_1_pa;
   if (params_.source == PpeSource::Mixed) {
     velocity_divergence<Dim>(x, u, nl_, kernels_.gradient, reference_.gradient.n0, roles, divergence_, fluid_);
     mixed_source(roles, divergence_, std::span<const Real>(n.data(), n.size()), reference_.number_density.n0, rho, dt,
-                 params_.mixed_source_gamma, source_, eos_strain);
+                 params_.mixed_source_gamma, source_, eos_pressure, k_eos);
   } else {
     number_density_rate<Dim>(x, u, nl_, kernels_.number_density, end_non_dummy_, dndt_star_, fluid_);
-    hs_ecs_source(roles, dndt_star_, n_k_, dndt_k_, reference_.number_density.n0, rho, dt, source_, eos_strain);
+    hs_ecs_source(roles, dndt_star_, n_k_, dndt_k_, reference_.number_density.n0, rho, dt, source_, eos_pressure, k_eos);
   }
   if (incremental) {
     // <lap p> - s (p - p^n) = RHS  <=>  <lap p> - s p = RHS - s p^n: p^n is the pressure field now.
-    const auto p_old = ps_[ps_.pressure];
     for_each_index(0, ps_.size(), [&](Index i) {
       if (is_ppe_unknown(roles_[i])) source_[i] -= s_c * p_old[i];
     });

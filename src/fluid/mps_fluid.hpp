@@ -190,7 +190,6 @@ class MpsFluid {
   Index end_non_dummy_ = 0;
   std::vector<VecD> x_n_, u_n_, du_, accel_, source_velocity_;
   std::vector<Real> n_k_, dndt_k_, dndt_star_, divergence_, source_, p_hat_, centroid_deviation_;
-  std::vector<Real> eos_strain_;  ///< incremental compressibility: K p^n/(rho c^2), the density target's offset (ppe_source.hpp)
   std::vector<std::int32_t> neighbor_count_;
   std::vector<std::uint8_t> fluid_nearby_;
   std::vector<Real> n_sum_;                ///< weakly compressible: summation density at r* (roles only)

@@ -56,25 +56,26 @@ void number_density_rate(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> 
 }
 
 void mixed_source(std::span<const PpeRole> roles, std::span<const Real> divergence, std::span<const Real> n_star,
-                  Real n0, Real rho, Real dt, Real gamma, std::span<Real> rhs, std::span<const Real> eos_strain) {
+                  Real n0, Real rho, Real dt, Real gamma, std::span<Real> rhs, std::span<const Real> eos_pressure,
+                  Real k_eos) {
   const Real a = (1 - gamma) * rho / dt;
   const Real b = gamma * rho / (dt * dt);
   for_each_index(0, static_cast<Index>(roles.size()), [&](Index i) {
-    const Real eps = eos_strain.empty() ? Real(0) : eos_strain[i];
+    const Real eps = eos_pressure.empty() ? Real(0) : k_eos * eos_pressure[i];
     rhs[i] = is_ppe_unknown(roles[i]) ? a * divergence[i] - b * ((n_star[i] - n0) / n0 - eps) : 0;
   });
 }
 
 void hs_ecs_source(std::span<const PpeRole> roles, std::span<const Real> dndt_star, std::span<const Real> n_k,
                    std::span<const Real> dndt_k, Real n0, Real rho, Real dt, std::span<Real> rhs,
-                   std::span<const Real> eos_strain) {
+                   std::span<const Real> eos_pressure, Real k_eos) {
   const Real c = -rho / (n0 * dt);
   for_each_index(0, static_cast<Index>(roles.size()), [&](Index i) {
     if (!is_ppe_unknown(roles[i])) {
       rhs[i] = 0;
       return;
     }
-    const Real dev = n_k[i] - n0 * (1 + (eos_strain.empty() ? Real(0) : eos_strain[i]));
+    const Real dev = n_k[i] - n0 * (1 + (eos_pressure.empty() ? Real(0) : k_eos * eos_pressure[i]));
     const Real ecs = (std::abs(dev) / n0) * dndt_k[i] + (std::abs(dndt_k[i]) * dt / n0) * dev / dt;
     rhs[i] = c * (dndt_star[i] + ecs);
   });

@@ -52,27 +52,27 @@ void number_density_rate(std::span<const Vec<Dim>> x, std::span<const Vec<Dim>> 
 
 /// Tanaka & Masunaga (2010) mixed source:
 ///   RHS_i = (1 - gamma)(rho/dt) <div u*>_i - gamma (rho/dt^2) [(n*_i - n0)/n0 - eps_i],
-/// eps_i = eos_strain[i] (empty: 0), the compression of n that the fluid's own equation of state allows
+/// eps_i = k_eos p_i with p = eos_pressure (empty: eps = 0) and k_eos = K alpha_c, the compression of n that the fluid's own equation of state allows
 /// at its pressure. With the incremental compressibility (1/(rho c^2)) Dp/Dt = -div u the fluid at
 /// pressure p is compressed in volume by p/(rho c^2), so n = n0 (1 + K p/(rho c^2)) with K the number
 /// density's strain sensitivity (ReferenceDensity::strain_sensitivity), and the density term must
 /// drive n* to that, not to n0: pulling a fluid under pressure back to n0 every step adds about
 /// gamma K p per step behind an acoustic front (measured: the 1D water hammer, a plate hitting water
 /// at V, gave 2.8 rho c V at 0.8 ms with gamma = 0.01 and dt = 2e-6 s, growing as dt shrinks;
-/// Joukowsky's rho c V with eps_i = K p^n_i/(rho c^2); tools/validate_water_hammer.py, CTest
+/// Joukowsky's rho c V with eps_i = K p^n_i/(rho c^2), i.e. k_eos = K alpha_c and eos_pressure = p^n; tools/validate_water_hammer.py, CTest
 /// validation.water_hammer; the offset itself: GoldenFluid.PpeSourcesMeasureTheDensityFromTheEquationOfState).
 void mixed_source(std::span<const PpeRole> roles, std::span<const Real> divergence, std::span<const Real> n_star,
                   Real n0, Real rho, Real dt, Real gamma, std::span<Real> rhs,
-                  std::span<const Real> eos_strain = {});
+                  std::span<const Real> eos_pressure = {}, Real k_eos = 0);
 
 /// Khayyer & Gotoh (2009) higher-order source with the error-compensating terms of Khayyer &
 /// Gotoh (2011), as implemented in OpenMps (method.md §1.3):
 ///   RHS_i = -(rho/(n0 dt)) [ (Dn/Dt)*_i + (|n^k_i - n0|/n0) (Dn/Dt)^k_i
 ///                                        + (|(Dn/Dt)^k_i| dt/n0) (n^k_i - n0)/dt ]
 /// with * at (r*, u*) and k at the start of the step; n^k_i - n0 is measured from n0 (1 + eps_i),
-/// eps_i = eos_strain[i] as in mixed_source (empty: 0).
+/// eps_i = k_eos eos_pressure[i] as in mixed_source (empty: 0).
 void hs_ecs_source(std::span<const PpeRole> roles, std::span<const Real> dndt_star, std::span<const Real> n_k,
                    std::span<const Real> dndt_k, Real n0, Real rho, Real dt, std::span<Real> rhs,
-                   std::span<const Real> eos_strain = {});
+                   std::span<const Real> eos_pressure = {}, Real k_eos = 0);
 
 }  // namespace mpsfsi

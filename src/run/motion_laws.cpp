@@ -2,6 +2,7 @@
 #include "run/motion_laws.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -100,23 +101,27 @@ std::size_t segment(const std::vector<Real>& t, Real time) {
 }
 }  // namespace
 
+std::array<Real, 2> TranslationLaw::ramp(Real t) const {
+  if (!(ramp_ > 0) || t >= ramp_) return {1, 0};
+  const Real x = std::numbers::pi * t / ramp_;
+  return {0.5 * (1 - std::cos(x)), 0.5 * std::numbers::pi / ramp_ * std::sin(x)};
+}
+
 Real TranslationLaw::displacement_m(Real time) const {
   const Real t = time - start_;
   switch (kind_) {
     case Kind::Constant: return 0;
     case Kind::Regular: {
       if (t <= 0) return 0;
-      const Real r = (ramp_ > 0 && t < ramp_) ? 0.5 * (1 - std::cos(std::numbers::pi * t / ramp_)) : 1;
-      return r * 0.5 * stroke_ * std::sin(omega_ * t);
+      return ramp(t)[0] * 0.5 * stroke_ * std::sin(omega_ * t);
     }
     case Kind::Solitary:
     case Kind::Table: {
-      const Real tt = t;
-      if (kind_ == Kind::Solitary && tt <= 0) return 0;
-      if (tt <= t_.front()) return s_.front();
-      if (tt >= t_.back()) return s_.back();
-      const std::size_t i = segment(t_, tt);
-      const Real a = (tt - t_[i]) / (t_[i + 1] - t_[i]);
+      if (kind_ == Kind::Solitary && t <= 0) return 0;
+      if (t <= t_.front()) return s_.front();
+      if (t >= t_.back()) return s_.back();
+      const std::size_t i = segment(t_, t);
+      const Real a = (t - t_[i]) / (t_[i + 1] - t_[i]);
       return s_[i] + a * (s_[i + 1] - s_[i]);
     }
   }
@@ -129,13 +134,8 @@ Real TranslationLaw::velocity_m_s(Real time) const {
     case Kind::Constant: return 0;
     case Kind::Regular: {
       if (t <= 0) return 0;
-      const Real a = 0.5 * stroke_;
-      if (ramp_ > 0 && t < ramp_) {
-        const Real x = std::numbers::pi * t / ramp_;
-        const Real r = 0.5 * (1 - std::cos(x)), dr = 0.5 * std::numbers::pi / ramp_ * std::sin(x);
-        return a * (dr * std::sin(omega_ * t) + r * omega_ * std::cos(omega_ * t));
-      }
-      return a * omega_ * std::cos(omega_ * t);
+      const auto [r, dr] = ramp(t);
+      return 0.5 * stroke_ * (dr * std::sin(omega_ * t) + r * omega_ * std::cos(omega_ * t));
     }
     case Kind::Solitary:
       if (t <= 0 || t >= t_end_) return 0;

@@ -22,6 +22,7 @@
 #include "core/types.hpp"
 #include "scene/scene.hpp"
 
+#include <array>
 #include <vector>
 
 namespace mpsfsi {
@@ -43,6 +44,7 @@ class TranslationLaw {
 
  private:
   [[nodiscard]] Real solitary_rate(Real t, Real s) const;  ///< c eta / (h + eta) at law time t, piston at s
+  [[nodiscard]] std::array<Real, 2> ramp(Real t) const;     ///< regular: the ramp r(t) and dr/dt (1, 0 after it)
 
   enum class Kind { Constant, Solitary, Regular, Table } kind_ = Kind::Constant;
   Real start_ = 0, height_ = 0, depth_ = 0, k_ = 0, c_ = 0, omega_ = 0, stroke_ = 0, ramp_ = 0, chi_ = 0;

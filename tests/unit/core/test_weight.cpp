@@ -176,28 +176,19 @@ TEST(ReferenceDensity, SizeMismatchThrows) {
 //   3D: r = 1, sqrt 2, sqrt 3, 2 (6, 12, 8, 6): 2.1 x 22.10 / (3 (46.42 - 32)) = 1.073
 template <int Dim>
 Real measured_strain_response(const Weight& w, Real l0, Real e, bool uniaxial) {
-  const int m = static_cast<int>(std::ceil(w.re / l0)) + 1;
-  Real n = 0;
-  std::array<int, Dim> o{};
-  o.fill(-m);
-  while (true) {
-    Vec<Dim> r;
-    bool zero = true;
-    for (int a = 0; a < Dim; ++a) {
-      const Real s = (!uniaxial || a == 0) ? 1 - e : 1;
-      r[a] = o[static_cast<std::size_t>(a)] * l0 * s;
-      zero = zero && o[static_cast<std::size_t>(a)] == 0;
-    }
-    if (!zero && r.norm() < w.re) n += w.value(r.norm());
-    int a = 0;
-    for (; a < Dim; ++a) {
-      auto& oa = o[static_cast<std::size_t>(a)];
-      if (++oa <= m) break;
-      oa = -m;
-    }
-    if (a == Dim) break;
+  // The centre particle of a lattice block (test::lattice_block) wider than 2 re, scaled by (1 - e).
+  const int m = static_cast<int>(std::ceil(w.re / l0)) + 1, n = 2 * m + 1;
+  std::vector<Vec<Dim>> x = test::lattice_block<Dim>(n, l0, Vec<Dim>::Constant(-m * l0));
+  for (auto& p : x)
+    for (int a = 0; a < Dim; ++a)
+      if (!uniaxial || a == 0) p[a] *= 1 - e;
+  const Vec<Dim> centre = Vec<Dim>::Zero();
+  Real sum = 0;
+  for (const auto& p : x) {
+    const Real r = (p - centre).norm();
+    if (r > 0 && r < w.re) sum += w.value(r);
   }
-  return n;
+  return sum;
 }
 
 template <int Dim>

@@ -529,11 +529,15 @@ TEST(GoldenFluid, PpeSourcesMeasureTheDensityFromTheEquationOfState) {
   const std::vector<PpeRole> roles = {PpeRole::Inner, PpeRole::Surface, PpeRole::Boundary, PpeRole::Excluded};
   const std::vector<Real> div = {-31.0, 12.0, 7.5, 3.0}, n_star = {6.61, 6.40, 6.52, 6.3};
   const std::vector<Real> dn_star = {4.1, -2.0, -0.7, 1.0}, n_k = {6.58, 6.45, 6.49, 6.3}, dn_k = {-3.3, 1.2, 2.9, 0.5};
-  const std::vector<Real> eps = {2e-3, -1e-3, 4e-3, 1e-2};
+  // eps_i = k p_i: the pressures and the coefficient K alpha_c (here 2e-9 1/Pa).
+  const Real k_eos = 2e-9;
+  const std::vector<Real> p = {1e6, -5e5, 2e6, 5e6};
+  std::vector<Real> eps;
+  for (const Real pi : p) eps.push_back(k_eos * pi);
   const Real n0 = 6.54, rho = 998.0, dt = 4e-4, gamma = 0.01;
   std::vector<Real> mixed(4, -1.0), hs(4, -1.0);
-  mixed_source(roles, div, n_star, n0, rho, dt, gamma, mixed, eps);
-  hs_ecs_source(roles, dn_star, n_k, dn_k, n0, rho, dt, hs, eps);
+  mixed_source(roles, div, n_star, n0, rho, dt, gamma, mixed, p, k_eos);
+  hs_ecs_source(roles, dn_star, n_k, dn_k, n0, rho, dt, hs, p, k_eos);
   for (Index i = 0; i < 4; ++i) {
     const bool unknown = roles[i] == PpeRole::Inner || roles[i] == PpeRole::Boundary;
     const Real m = unknown ? (1 - gamma) * rho / dt * div[i] - gamma * rho / (dt * dt) * ((n_star[i] - n0) / n0 - eps[i]) : 0.0;
@@ -544,8 +548,8 @@ TEST(GoldenFluid, PpeSourcesMeasureTheDensityFromTheEquationOfState) {
     EXPECT_NEAR(hs[i], h, kRel * std::abs(h)) << i;
   }
   const std::vector<Real> zero(4, 0.0), at_eos = {n0 * (1 + eps[0]), n0, n0 * (1 + eps[2]), n0};
-  mixed_source(roles, zero, at_eos, n0, rho, dt, gamma, mixed, eps);
-  hs_ecs_source(roles, zero, at_eos, zero, n0, rho, dt, hs, eps);
+  mixed_source(roles, zero, at_eos, n0, rho, dt, gamma, mixed, p, k_eos);
+  hs_ecs_source(roles, zero, at_eos, zero, n0, rho, dt, hs, p, k_eos);
   for (Index i = 0; i < 4; ++i) {
     EXPECT_NEAR(mixed[i], 0.0, 1e-9 * rho / (dt * dt)) << i;
     EXPECT_EQ(hs[i], 0.0) << i;

@@ -106,12 +106,13 @@ TEST(ProbeKinds, SamplingBeforeBindIsAnError) {
 // z in 3D, y in a 3D scene with gravity along -y).
 namespace {
 
+/// A lattice block [0, L] of water (l0 = 0.01 m) with a droplet 2 l0 above its top (a gap of 2.5 l0
+/// between centres: spray, not water), and a scene with gravity g for the probes.
 template <int Dim>
-void expect_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
+std::pair<ParticleSystem<Dim>, Scene> block_with_droplet(const Vec<Dim>& L, const Point& g, int up) {
   const Real l0 = 0.01;
   ParticleSystem<Dim> ps;
   ps.add_particles(Kind::Fluid, fill_box<Dim>(Vec<Dim>::Zero(), L, l0), 0);
-  // A droplet 3 l0 above the column's top (a gap of 2.5 l0 between centres): spray, not water.
   Vec<Dim> drop = 0.5 * L;
   drop[up] = L[up] + 2 * l0;
   ps.add_particles(Kind::Fluid, std::vector<Vec<Dim>>{drop}, 0);
@@ -121,6 +122,12 @@ void expect_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
   s.particle_spacing_m = l0;
   s.gravity_m_s2 = g;
   s.fluid = FluidSpec{};
+  return {std::move(ps), s};
+}
+
+template <int Dim>
+void expect_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
+  auto [ps, s] = block_with_droplet<Dim>(L, g, up);
   Point over{}, beside{};
   for (int a = 0; a < Dim; ++a) over[static_cast<std::size_t>(a)] = a == up ? 0.0 : 0.5 * L[a];
   beside = over;
@@ -144,24 +151,14 @@ TEST(ProbeKinds, WaterHeightGaugeReadsTheDepthAndZeroWhereDry) {
 
 // wave_gauge: the volume gauge reads the depth N l0 of a lattice block exactly wherever it sits
 // between the particle columns (the Hann windows' constant overlap-add), ignores the droplet above a
-// gap, reads 0 beside the block; on a surface that steps down by one row across the window it reads
-// the window-weighted mean, and it changes continuously (not by l0) when the top particle moves.
+// gap, reads 0 beside the block, and does not change when the top particle over it moves up within
+// the column (the volume stays; the top-particle gauge would move with it).
 namespace {
 
 template <int Dim>
 void expect_wave_gauge_reads_depth(const Vec<Dim>& L, const Point& g, int up) {
   const Real l0 = 0.01;
-  ParticleSystem<Dim> ps;
-  ps.add_particles(Kind::Fluid, fill_box<Dim>(Vec<Dim>::Zero(), L, l0), 0);
-  Vec<Dim> drop = 0.5 * L;
-  drop[up] = L[up] + 2 * l0;
-  ps.add_particles(Kind::Fluid, std::vector<Vec<Dim>>{drop}, 0);
-  ps.sort_by_kind();
-  Scene s;
-  s.dimension = Dim;
-  s.particle_spacing_m = l0;
-  s.gravity_m_s2 = g;
-  s.fluid = FluidSpec{};
+  auto [ps, s] = block_with_droplet<Dim>(L, g, up);
   Point beside{};
   for (int a = 0; a < Dim; ++a) beside[static_cast<std::size_t>(a)] = a == up ? 0.0 : 0.5 * L[a];
   beside[0] = L[0] + 0.1;
