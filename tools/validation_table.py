@@ -265,6 +265,20 @@ def water_hammer(out, rows):
                 met=len(finest) == 2 and all(v is not None and abs(v) <= 0.02 for v in finest))
 
 
+def floating_box(out, rows):
+    rs = rows["floating_box"]
+    m = re.search(r"^extrapolated draft \(order ([0-9.]+) from the three finest, GCI ([0-9.]+) mm\): ([0-9.]+) m, ([-+0-9.]+) %", out, re.M)
+    ext = f"; extrapolated (order {m.group(1)}, GCI {m.group(2)} mm) {m.group(3)} m, {m.group(4)} %" if m else "; no extrapolation"
+    return dict(l0=joined(rs, "l0_m", ".3g"), particles=ints(rs, "particles"), steps=ints(rs, "steps"),
+                wall_s=[num(r["wall_s"]) for r in rs],
+                error="draft / (ρ_b/ρ_w) H − 1: " + " / ".join(pct(num(r["draft_err"]), "+.2f") for r in rs) + " %" + ext
+                      + "; the box floats about l0/2 deep (the free surface's hydrostatic offset ρ g l0/2); heave period "
+                      + joined(rs, "heave_period_s", ".3f") + " s, added-mass coefficient " + joined(rs, "added_mass_coefficient", ".2f")
+                      + " of ρπB²/8; largest roll " + joined(rs, "max_roll_rad", ".3f") + " rad",
+                target="draft extrapolated from three l0 within 1 % of Archimedes' 0.05 m (issue 19)",
+                met=bool(m) and abs(float(m.group(4))) <= 1.0)
+
+
 def solitary_wave(out, rows):
     rs = rows["solitary_wave"]
 
@@ -417,6 +431,8 @@ CASES = [
      "validate_water_hammer.py", [], water_hammer, "water_hammer"),
     ("solitary_wave", "solitary wave from a Goring piston, H = 0.0343 m on h = 0.114 m (seed 001), 2D, 0–3.4 s",
      "validate_solitary_wave.py", [], solitary_wave, "solitary_wave"),
+    ("floating_box", "free rigid box floating in still water (Archimedes), B = 0.2 m, H = 0.1 m, ρ_b/ρ_w = 0.5, 2D, 0–3 s",
+     "validate_floating_box.py", [], floating_box, "floating_box"),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

@@ -34,7 +34,9 @@ CoupledStep<Dim>::~CoupledStep() {
 template <int Dim>
 void CoupledStep<Dim>::set_solid_partners() {
   // The explicit fluid pair terms act on the solid too (solid_pair_reaction.hpp): 1/m per solid
-  // particle, 0 for a clamped or prescribed one (the constraint decides its motion).
+  // particle, 0 for a clamped or prescribed one (the constraint decides its motion) and for one of a
+  // free rigid body (a partner as heavy as a wall in the collision's share; the reaction still
+  // reaches the body through its external force).
   const Range s = ps_.range(Kind::Solid);
   const auto con = ps_[solid_.constraint_field()];
   std::vector<Real> inverse_mass(static_cast<std::size_t>(s.size()));
@@ -173,8 +175,8 @@ void CoupledStep<Dim>::solid_pass(Real dt, CoupledStepStats<Dim>& st) {
 
 template <int Dim>
 Real CoupledStep<Dim>::interface_residual(Real dt, std::vector<VecD>& r) const {
-  // rho = RMS_free |vbar - v_fluid| / (RMS_free |vbar - <vbar>| + |g| dt) over the free (not
-  // clamped or prescribed) solid particles, <vbar> their mean: Galilean invariant, so a body's rigid
+  // rho = RMS_free |vbar - v_fluid| / (RMS_free |vbar - <vbar>| + |g| dt) over the free (elastic or
+  // of a free rigid body; not clamped or prescribed) solid particles, <vbar> their mean: Galilean invariant, so a body's rigid
   // translation (a wedge entering at 30 m/s) does not hide the residual of its deformation.
   r.resize(vbar_.size());
   const Range s = ps_.range(Kind::Solid);
@@ -183,7 +185,7 @@ Real CoupledStep<Dim>::interface_residual(Real dt, std::vector<VecD>& r) const {
   Index free = 0;
   for (std::size_t k = 0; k < vbar_.size(); ++k) {
     r[k] = vbar_[k] - v_fluid_[k];
-    if (con[s.begin + static_cast<Index>(k)] != 0) continue;
+    if (!solid_.moves_freely(con[s.begin + static_cast<Index>(k)])) continue;
     mean += vbar_[k];
     ++free;
   }
@@ -191,7 +193,7 @@ Real CoupledStep<Dim>::interface_residual(Real dt, std::vector<VecD>& r) const {
   mean /= static_cast<Real>(free);
   Real rr = 0, vv = 0;
   for (std::size_t k = 0; k < vbar_.size(); ++k) {
-    if (con[s.begin + static_cast<Index>(k)] != 0) continue;
+    if (!solid_.moves_freely(con[s.begin + static_cast<Index>(k)])) continue;
     rr += r[k].squaredNorm();
     vv += (vbar_[k] - mean).squaredNorm();
   }

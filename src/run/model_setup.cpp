@@ -53,7 +53,7 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
                                  "(particles sit at (k + 1/2) l0)");
   };
   // Rigid bodies: with prescribed motion every particle moves with the body's velocity_m_s; a fixed
-  // body has every particle clamped at its reference position.
+  // body has every particle clamped at its reference position; a free rigid one moves as a whole.
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const BodySpec& body = scene.bodies[b];
     if (body.kind != BodyKind::Solid || body.motion == BodyMotion::Free) continue;
@@ -61,6 +61,10 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
     const auto whole_body = [id](const Vec<Dim>&, std::int32_t bb) { return bb == id; };
     if (body.motion == BodyMotion::Fixed) {
       solid->clamp(whole_body);
+      continue;
+    }
+    if (body.motion == BodyMotion::Rigid) {  // a free rigid body (solid/rigid_body.hpp)
+      solid->make_rigid(whole_body);
       continue;
     }
     const Vec<Dim> v = to_vec<Dim>(body.velocity_m_s);

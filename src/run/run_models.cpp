@@ -172,6 +172,7 @@ void SolidRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   a.integer("solid_substeps", is.substeps);
   a.integer("run_solid_substeps", substeps_);
   a.particles(work_field_, ps_.range(Kind::Solid), is.work_j);
+  exchange_rigid_bodies(a, is);
   if (a.baselines()) {  // the budget of summary.json since t = 0, through restarts
     const std::string p = std::string(HistoryArchive<Dim>::kBaselinePrefix) + "solid.";
     exchange_totals(a, p + "initial.", initial_totals_);
@@ -181,6 +182,36 @@ void SolidRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   if (!a.loading()) return;
   solid_->restore_integrator_state(is);
   last_totals_ = solid_->totals();  // the energy and work of the restored state
+}
+
+template <int Dim>
+void SolidRunModel<Dim>::exchange_rigid_bodies(HistoryArchive<Dim>& a, typename ElasticSolid<Dim>::IntegratorState& is) {
+  // Each free rigid body's state (c, V, orientation, L) and mass properties (M, C_0, I_0), so that a
+  // restart continues bit for bit (the sums over its particles would come out in another order).
+  const auto& bodies = solid_->rigid_bodies();
+  for (std::size_t r = 0; r < bodies.size(); ++r) {
+    const std::string p = "solid_rigid_body_" + std::to_string(r) + ".";
+    auto vec = [&](const std::string& key, auto& v) {
+      for (int d = 0; d < static_cast<int>(v.size()); ++d) a.scalar(p + key + "." + std::to_string(d), v[d]);
+    };
+    auto& st = is.rigid.at(r);
+    auto mp = bodies[r].mass_properties();
+    vec("centre_m", st.centre_m);
+    vec("velocity_m_s", st.velocity_m_s);
+    a.scalar(p + "mass_kg", mp.mass_kg);
+    vec("reference_centre_m", mp.reference_centre_m);
+    if constexpr (Dim == 2) {
+      a.scalar(p + "angle_rad", st.orientation);
+      a.scalar(p + "angular_momentum_kg_m2_s", st.angular_momentum_kg_m2_s);
+      a.scalar(p + "inertia_kg_m2", mp.inertia_kg_m2);
+    } else {
+      vec("orientation_xyzw", st.orientation.coeffs());  // Eigen's order
+      vec("angular_momentum_kg_m2_s", st.angular_momentum_kg_m2_s);
+      Eigen::Map<Eigen::Matrix<Real, 9, 1>> I(mp.inertia_kg_m2.data());
+      vec("inertia_kg_m2", I);
+    }
+    if (a.loading()) solid_->set_rigid_mass_properties(r, mp);
+  }
 }
 
 template <int Dim>

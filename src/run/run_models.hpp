@@ -62,6 +62,7 @@ class SolidRunModel final : public RunModel<Dim> {
   [[nodiscard]] std::optional<std::pair<std::string, JsonValue>> summary(const RunProgress& run) const override;
 
  private:
+  void exchange_rigid_bodies(HistoryArchive<Dim>& a, typename ElasticSolid<Dim>::IntegratorState& is);
   ParticleSystem<Dim>& ps_;
   std::unique_ptr<ElasticSolid<Dim>> solid_;
   bool has_fluid_;

@@ -69,7 +69,7 @@ enum class BodyKind { Fluid, Solid, Wall };
 /// every particle (prescribed: a rigid body with prescribed motion), or not at all (fixed: every
 /// particle held at its reference position, a rigid obstacle). No elastic forces are computed for
 /// prescribed and fixed bodies; the material only sets their mass.
-enum class BodyMotion { Free, Prescribed, Fixed };
+enum class BodyMotion { Free, Prescribed, Fixed, Rigid };
 
 /// A prescribed translation law of a rigid body (motion = "prescribed", issue 18; run/motion_laws.hpp):
 /// the body moves with velocity_m_s + axis ds/dt, s(t) its displacement along the unit `axis`.

@@ -1097,9 +1097,11 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
                  " has it too); expected a unique name",
              "a unique name");
     }
-    const bool needs_body = p.quantity == "force" || p.quantity == "impulse" || p.quantity == "max_pressure";
+    const bool needs_body = p.quantity == "force" || p.quantity == "impulse" || p.quantity == "max_pressure" ||
+                            p.quantity == "rigid_body";
     if (needs_body && p.body.empty()) {
-      const std::string e = "the name of the body the fluid pushes on";
+      const std::string e = p.quantity == "rigid_body" ? "the name of the solid body whose motion it records"
+                                                       : "the name of the body the fluid pushes on";
       fail(node_or_table(t, "body"), path + ".body", "missing required key '" + path + ".body' (" + e + ")", e);
     }
     if (!p.body.empty()) {
@@ -1153,13 +1155,14 @@ void Parser::check_solid_regions(const Scene& scene) const {
                "; expected " + e,
            e);
     if (it->motion != BodyMotion::Free) {
-      const bool prescribed = it->motion == BodyMotion::Prescribed;
+      const bool prescribed = it->motion == BodyMotion::Prescribed, rigid = it->motion == BodyMotion::Rigid;
       const std::string ex = std::string("a body with motion = \"free\" (every particle of a ") +
                              (prescribed ? "prescribed body already moves with its velocity_m_s)"
+                              : rigid    ? "rigid body moves with the body as a whole)"
                                          : "fixed body is already held in place)");
       fail(node_or_table(t, "body"), path + ".body",
-           path + ".body = \"" + body + "\": the body has motion = \"" + (prescribed ? "prescribed" : "fixed") +
-               "\"; expected " + ex,
+           path + ".body = \"" + body + "\": the body has motion = \"" +
+               (prescribed ? "prescribed" : rigid ? "rigid" : "fixed") + "\"; expected " + ex,
            ex);
     }
     for (int a = 0; a < dim; ++a) {

@@ -442,8 +442,11 @@ TableSchema<BodySpec> body_keys() {
                   .require()
                   .only_when("kind", {"solid"}),
               choice<S>("motion", &S::motion,
-                        {{"free", BodyMotion::Free}, {"prescribed", BodyMotion::Prescribed}, {"fixed", BodyMotion::Fixed}},
-                        "Solid: free (elastic), prescribed (rigid, every particle moves with velocity_m_s plus "
+                        {{"free", BodyMotion::Free}, {"prescribed", BodyMotion::Prescribed}, {"fixed", BodyMotion::Fixed},
+                         {"rigid", BodyMotion::Rigid}},
+                        "Solid: free (elastic), rigid (a free rigid body: Newton-Euler motion under the fluid force, "
+                        "gravity and the pair terms, mass and inertia from its particles and material density, "
+                        "docs/rigid_bodies.md), prescribed (rigid, every particle moves with velocity_m_s plus "
                         "the motion_law for the whole run: a moving wall or a wavemaker) or fixed (rigid and held in place: a fixed obstacle whose fluid force the coupling "
                         "and the force probes give); no elastic forces are computed for prescribed and fixed bodies, "
                         "the material only sets the mass.")
@@ -516,7 +519,7 @@ TableSchema<ProbeSpec> probe_keys() {
               // The probe kinds: each name is a class of src/run/probe_kinds/ in probe_kind_table.cpp.
               text_choice<S>("quantity", &S::quantity,
                              {"pressure", "velocity", "displacement", "force", "front_x", "deflection", "strain",
-                              "max_pressure", "impulse", "kinetic_energy", "water_height", "wave_gauge"},
+                              "max_pressure", "impulse", "kinetic_energy", "water_height", "wave_gauge", "rigid_body"},
                              "Sampled quantity: pressure [Pa] (mean over fluid and wall particles within radius_m), "
                              "velocity [m/s] (mean fluid velocity, one column per component: NAME_x, NAME_y, NAME_z), "
                              "front_x [m] (largest x of fluid particles whose height is within radius_m of the probe's: "
@@ -535,7 +538,12 @@ TableSchema<ProbeSpec> probe_keys() {
                              "a gap does not count; 0 when dry), wave_gauge [m] (the same height from the particles' volume: "
                              "the probe's height plus the sum of l0^d W over that continuous column, W a Hann window "
                              "over the horizontal axes of half-width max(2, round(radius_m / l0)) l0 with integral 1: "
-                             "exact on the lattice, and smooth in time where water_height moves in steps of l0).")
+                             "exact on the lattice, and smooth in time where water_height moves in steps of l0), rigid_body (the "
+                             "motion of the solid body probe.body as a whole, from its particles: centre NAME_x, NAME_y[, "
+                             "NAME_z] [m], orientation NAME_angle [rad] in 2D or the rotation vector NAME_rot_x, _y, _z "
+                             "in 3D, velocity NAME_vx, NAME_vy[, NAME_vz] [m/s], angular velocity NAME_omega [rad/s] (3D: "
+                             "NAME_omega_x, _y, _z) and the fluid torque about the centre NAME_torque [N m/m] (3D: "
+                             "NAME_torque_x, _y, _z [N m]); position_m and radius_m are not used).")
                   .require(),
               vector<S>("position_m", &S::position_m, "m", "Probe point (inside the domain).").require(),
               number<S>("radius_m", &S::radius_m, "m", bounds::ge(0),
@@ -543,11 +551,13 @@ TableSchema<ProbeSpec> probe_keys() {
                         "the gauge; wave_gauge: the window's half-width, rounded to a whole number >= 2 of l0); 0 "
                         "means 1.5 l0."),
               text<S>("body", &S::body,
-                      "force, impulse, max_pressure (required): the wall or solid body the fluid pushes on; pressure "
+                      "force, impulse, max_pressure (required): the wall or solid body the fluid pushes on; rigid_body "
+                      "(required): the solid body whose motion it records; pressure "
                       "(optional): a solid body the probe is attached to, position_m then being a reference (t = 0) "
                       "position on it that moves with the body; displacement, deflection, strain (optional): only "
                       "particles of this solid body count.")
-                  .only_when("quantity", {"force", "impulse", "max_pressure", "pressure", "displacement", "deflection", "strain"}),
+                  .only_when("quantity", {"force", "impulse", "max_pressure", "pressure", "displacement", "deflection", "strain",
+                                          "rigid_body"}),
               vector<S>("direction", &S::direction, "", "deflection, strain: the direction (any non-zero length; it is normalised).")
                   .require()
                   .only_when("quantity", {"deflection", "strain"}),

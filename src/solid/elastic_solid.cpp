@@ -145,9 +145,9 @@ Index ElasticSolid<Dim>::mark(const Selector& select, std::uint8_t value) {
     if (constraint_sets_[value - 1].type == SolidConstraint::Clamped) {
       x[i] = X[i];
       v[i] = VecD::Zero();
-    } else {
+    } else if (constraint_sets_[value - 1].type == SolidConstraint::PrescribedVelocity) {
       v[i] = constraint_sets_[value - 1].velocity(time_s_);
-    }
+    }  // Rigid: x and v stay; make_rigid fits the body to them
   }
   return count;
 }
@@ -169,6 +169,109 @@ Index ElasticSolid<Dim>::prescribe_velocity(const Selector& select, VelocityOfTi
   const Index n = mark(select, static_cast<std::uint8_t>(constraint_sets_.size()));
   all_constrained_ = all_constrained();
   return n;
+}
+
+template <int Dim>
+Index ElasticSolid<Dim>::make_rigid(const Selector& select) {
+  if (constraint_sets_.size() >= 255) throw std::invalid_argument("at most 255 solid constraint sets");
+  constraint_sets_.push_back({SolidConstraint::Rigid, {}, static_cast<int>(rigid_.size())});
+  const auto value = static_cast<std::uint8_t>(constraint_sets_.size());
+  const Index n = mark(select, value);
+  if (n == 0) {
+    constraint_sets_.pop_back();
+    return 0;
+  }
+  const Range s = ps_.range(Kind::Solid);
+  const auto con = ps_[constraint_];
+  const auto X = ps_[reference_position_];
+  const auto x = ps_[ps_.position];
+  auto v = ps_[ps_.velocity];
+  std::vector<Real> m;
+  std::vector<VecD> Xb, xb, vb;
+  for (Index i = s.begin; i < s.end; ++i) {
+    if (con[i] != value) continue;
+    m.push_back(1.0 / inv_mass_[i - s.begin]);
+    Xb.push_back(X[i]);
+    xb.push_back(x[i]);
+    vb.push_back(v[i]);
+  }
+  rigid_.push_back(RigidBody<Dim>::from_particles(m, Xb, xb, vb, l0_));
+  // The particles move with the body from here on: their velocities are the rigid field's.
+  const RigidBody<Dim>& body = rigid_.back();
+  const auto omega = body.angular_velocity();
+  for (Index i = s.begin; i < s.end; ++i)
+    if (con[i] == value) v[i] = body.velocity_at(x[i], omega);
+  all_constrained_ = all_constrained();
+  return n;
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
+  const Index N = ref_.size();
+  const Index b = ref_.solid.begin;
+  const auto x = ps_[ps_.position];
+  const auto fe = ps_[external_force_];
+  const auto con = ps_[constraint_];
+  VecD g;
+  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  constexpr int NA = Dim == 2 ? 1 : 3;
+  using Acc = Eigen::Matrix<Real, Dim + NA, 1>;
+  for (std::size_t q = 0; q < constraint_sets_.size(); ++q) {
+    if (constraint_sets_[q].type != SolidConstraint::Rigid) continue;
+    RigidBody<Dim>& body = rigid_[static_cast<std::size_t>(constraint_sets_[q].rigid)];
+    const VecD c = body.state().centre_m;
+    const auto value = static_cast<std::uint8_t>(q + 1);
+    // F = sum f_i, T = sum (x_i - c) x f_i, f_i = f_ext,i + m_i g (gather; fixed order: deterministic)
+    const Acc a = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {
+      const Index i = b + k;
+      if (con[i] != value) return Acc::Zero();
+      const VecD f = fe[i] + g / inv_mass_[k];
+      Acc r;
+      r.template head<Dim>() = f;
+      if constexpr (Dim == 2) {
+        r[Dim] = RigidBody<Dim>::cross(x[i] - c, f);
+      } else {
+        r.template tail<3>() = RigidBody<Dim>::cross(x[i] - c, f);
+      }
+      return r;
+    });
+    if constexpr (Dim == 2) {
+      body.kick(a.template head<Dim>(), a[Dim], dt);
+    } else {
+      body.kick(a.template head<Dim>(), a.template tail<3>(), dt);
+    }
+  }
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::place_rigid_particles(bool count_work) {
+  const Index N = ref_.size();
+  const Index b = ref_.solid.begin;
+  auto x = ps_[ps_.position];
+  auto v = ps_[ps_.velocity];
+  const auto X = ps_[reference_position_];
+  const auto fe = ps_[external_force_];
+  const auto con = ps_[constraint_];
+  struct Pose {
+    MatD R = MatD::Identity();
+    typename RigidBody<Dim>::Angular omega = RigidBody<Dim>::zero_angular();
+    const RigidBody<Dim>* body = nullptr;
+  };
+  std::vector<Pose> pose(constraint_sets_.size() + 1);
+  for (std::size_t q = 0; q < constraint_sets_.size(); ++q) {
+    if (constraint_sets_[q].type != SolidConstraint::Rigid) continue;
+    const RigidBody<Dim>& body = rigid_[static_cast<std::size_t>(constraint_sets_[q].rigid)];
+    pose[q + 1] = {body.rotation(), body.angular_velocity(), &body};
+  }
+  for_each_index(0, N, [&](Index k) {
+    const Index i = b + k;
+    const Pose& p = pose[con[i]];
+    if (p.body == nullptr) return;
+    const VecD xn = p.body->position_of(X[i], p.R);
+    if (count_work) work_[k] += fe[i].dot(xn - x[i]);
+    x[i] = xn;
+    v[i] = p.body->velocity_at(xn, p.omega);
+  });
 }
 
 template <int Dim>
@@ -308,6 +411,12 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
         const Real m = 1.0 / inv_mass_[k];
         return (-m * v[i] - h * (0.5 * internal_force_[k] + fe[i] + m * g)).dot(v_half[con[i]]);
       });
+    // Free rigid bodies: kick (dt/2) with the forces at x^n, drift (dt); their particles are placed
+    // after the loop below, which leaves them alone.
+    if (!rigid_.empty()) {
+      kick_rigid_bodies(0.5 * h);
+      for (RigidBody<Dim>& body : rigid_) body.drift(h);
+    }
     // kick (dt/2) + drift (dt)
     for_each_index(0, N, [&](Index k) {
       const Index i = b + k;
@@ -321,6 +430,8 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
       } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
         v[i] = VecD::Zero();
         x[i] = X[i];
+      } else if (constraint_sets_[cs - 1].type == SolidConstraint::Rigid) {
+        return;  // place_rigid_particles
       } else {
         v[i] = v_half[cs];
         work_[k] += fe[i].dot(h * v[i]);  // the fluid's work on a particle with prescribed motion
@@ -332,6 +443,7 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
         const Index i = b + k;
         return con[i] == 0 ? rh * fl[i].dot(h * v[i]) : 0.0;  // v = v^{n+1/2} of the free particles
       });
+    if (!rigid_.empty()) place_rigid_particles(true);
     time_s_ = t1;
     compute_internal_forces();
     if (prescribed)
@@ -349,10 +461,14 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
         v[i] = (v[i] + 0.5 * h * ((internal_force_[k] + fe[i] + r1 * fl[i]) * inv_mass_[k] + g)) / (1 + 0.5 * h * c);
       } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
         v[i] = VecD::Zero();
-      } else {
+      } else if (constraint_sets_[cs - 1].type == SolidConstraint::PrescribedVelocity) {
         v[i] = v_end[cs];
-      }
+      }  // Rigid: below
     });
+    if (!rigid_.empty()) {  // the second half kick of the rigid bodies, with the forces at x^{n+1}
+      kick_rigid_bodies(0.5 * h);
+      place_rigid_particles(false);
+    }
     ++substeps_;
   }
 
@@ -451,6 +567,19 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   for (Real wk : work_) t.external_work_j += wk;
   t.constraint_work_j = constraint_work_j_;
   t.load_work_j = load_work_j_;
+  // A rigid body's particles carry V + omega x r; the spin of each particle about its own centre
+  // (m l0^2 / 6 per axis, in the body's inertia, rigid_body.hpp) is added here.
+  for (const RigidBody<Dim>& body : rigid_) {
+    const Real own = body.mass_properties().mass_kg * l0_ * l0_ / 6;
+    const auto w = body.angular_velocity();
+    if constexpr (Dim == 2) {
+      t.kinetic_energy_j += 0.5 * own * w * w;
+      t.angular_momentum_kg_m2_s.z() += own * w;
+    } else {
+      t.kinetic_energy_j += 0.5 * own * w.squaredNorm();
+      t.angular_momentum_kg_m2_s += own * w;
+    }
+  }
   if constexpr (Dim == 2) {
     const auto w = ps_[spin_];
     const Real I = l0_ * l0_ / 6;

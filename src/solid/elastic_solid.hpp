@@ -29,6 +29,7 @@
 #include "core/particles.hpp"
 #include "core/types.hpp"
 #include "solid/elastic_constants.hpp"
+#include "solid/rigid_body.hpp"
 #include "solid/solid_material.hpp"
 #include "solid/solid_params.hpp"
 #include "solid/solid_reference.hpp"
@@ -70,7 +71,9 @@ struct SolidTotals {
   }
 };
 
-enum class SolidConstraint : std::uint8_t { Free = 0, Clamped = 1, PrescribedVelocity = 2 };
+/// Free: elastic. Clamped, PrescribedVelocity: driven (the constraint decides the motion). Rigid: a
+/// free rigid body (rigid_body.hpp), moved by the forces on its particles.
+enum class SolidConstraint : std::uint8_t { Free = 0, Clamped = 1, PrescribedVelocity = 2, Rigid = 3 };
 
 template <int Dim>
 class ElasticSolid {
@@ -101,6 +104,21 @@ class ElasticSolid {
   Index clamp(const Selector& select);
   /// Particles chosen by `select` move with v(t). Returns how many were chosen.
   Index prescribe_velocity(const Selector& select, VelocityOfTime velocity);
+  /// Particles chosen by `select` form one free rigid body (rigid_body.hpp): mass, centre of mass and
+  /// inertia from those particles, its velocity and angular momentum from their current velocities.
+  /// Returns how many were chosen (none: no body is added).
+  Index make_rigid(const Selector& select);
+  /// The free rigid bodies, in the order make_rigid made them.
+  [[nodiscard]] const std::vector<RigidBody<Dim>>& rigid_bodies() const { return rigid_; }
+  /// Mass properties of rigid body r as a checkpoint holds them (a restart sets them bit for bit).
+  void set_rigid_mass_properties(std::size_t r, const typename RigidBody<Dim>::MassProperties& m) {
+    rigid_.at(r).set_mass_properties(m);
+  }
+  /// The particle moves by its own equations (elastic, or as part of a free rigid body), not by a
+  /// constraint (clamped, prescribed): constraint field value c.
+  [[nodiscard]] bool moves_freely(std::uint8_t c) const {
+    return c == 0 || constraint_sets_[c - 1].type == SolidConstraint::Rigid;
+  }
   /// A load: total_force_n [N; 2D: N per metre of span] shared equally by the particles chosen,
   /// ramped linearly from 0 over ramp_time_s (0: at once). Loads add up; all share one ramp time
   /// (std::invalid_argument otherwise). Returns how many were chosen.
@@ -152,9 +170,12 @@ class ElasticSolid {
     std::vector<Real> work_j;
     Real constraint_work_j = 0;
     Real load_work_j = 0;
+    std::vector<typename RigidBody<Dim>::State> rigid;  ///< of each free rigid body
   };
   [[nodiscard]] IntegratorState integrator_state() const {
-    return {time_s_, substeps_, external_work_j_, work_, constraint_work_j_, load_work_j_};
+    IntegratorState s{time_s_, substeps_, external_work_j_, work_, constraint_work_j_, load_work_j_, {}};
+    for (const RigidBody<Dim>& r : rigid_) s.rigid.push_back(r.state());
+    return s;
   }
   void restore_integrator_state(const IntegratorState& s) {
     time_s_ = s.time_s;
@@ -163,6 +184,8 @@ class ElasticSolid {
     work_ = s.work_j;
     constraint_work_j_ = s.constraint_work_j;
     load_work_j_ = s.load_work_j;
+    if (s.rigid.size() != rigid_.size()) throw std::invalid_argument("ElasticSolid: restored rigid bodies do not match");
+    for (std::size_t r = 0; r < rigid_.size(); ++r) rigid_[r].set_state(s.rigid[r]);
   }
   /// m = rho l0^d of particle index i [kg; 2D: kg per metre of span].
   [[nodiscard]] Real particle_mass(Index i) const;
@@ -172,7 +195,14 @@ class ElasticSolid {
   struct ConstraintSet {
     SolidConstraint type = SolidConstraint::Clamped;
     VelocityOfTime velocity;
+    int rigid = -1;  ///< Rigid: the index in rigid_
   };
+  /// Rigid bodies: F = sum (f_ext + m g) and T = sum (x - c) x (f_ext + m g) over each body's particles
+  /// at the current positions, then the kick of dt (rigid_body.hpp).
+  void kick_rigid_bodies(Real dt);
+  /// Rigid bodies: the particles at x = c + R (X - C_0), v = V + omega x (x - c); the external work
+  /// f_ext . dx of the move when `count_work`.
+  void place_rigid_particles(bool count_work);
   const SolidMaterial& material_of(std::int32_t body) const;
   void build_local_data();
   void ensure_reference();
@@ -200,6 +230,7 @@ class ElasticSolid {
   FieldHandle<Spin> spin_;
   FieldHandle<std::uint8_t> constraint_;
   std::vector<ConstraintSet> constraint_sets_;  ///< constraint field value c > 0 -> constraint_sets_[c - 1]
+  std::vector<RigidBody<Dim>> rigid_;           ///< the free rigid bodies
   bool all_constrained_ = false;  ///< every solid particle clamped or prescribed: no internal force
   bool have_load_ = false;
   Real load_ramp_s_ = 0;  ///< every load shares one ramp time

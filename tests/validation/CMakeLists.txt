@@ -286,3 +286,16 @@ add_test(NAME validation.periodic_slab_oscillating_plate
                  --out ${CMAKE_BINARY_DIR}/validation/periodic_slab_oscillating_plate --threads 1 --h-over-l0 5
                  --compare-2d 0.02 ${mpsfsi_plot_arg})
 set_tests_properties(validation.periodic_slab_oscillating_plate PROPERTIES LABELS validation TIMEOUT 600)
+
+# A free rigid box floating in still water (examples/floating/floating_box.toml;
+# tools/validate_floating_box.py; issue 19): 0.2 x 0.1 m, 500 kg/m3, in water 0.3 m deep, heaving
+# about its equilibrium, at l0 = 5 mm (13 700 particles, 3 s, about 2 min on one thread). Archimedes'
+# draft (rho_b / rho_w) H = 0.05 m plus the free surface's offset l0/2 (the hydrostatic pressure of
+# the surface condition is rho g l0/2 low, docs/rigid_bodies.md) within 1 %: a wrong mass, inertia,
+# force sum or sign misses it by far (a density 10 % off moves the draft by 10 %). Measured -0.04 %;
+# the three-resolution extrapolation to Archimedes' draft is in docs/validation.md.
+add_test(NAME validation.floating_box_coarse
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_floating_box.py
+                 --binary $<TARGET_FILE:mpsfsi_app>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_box --l0 0.005 --surface-offset --threads 1 ${mpsfsi_plot_arg})
+set_tests_properties(validation.floating_box_coarse PROPERTIES LABELS validation TIMEOUT 600)

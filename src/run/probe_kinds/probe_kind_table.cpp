@@ -8,6 +8,7 @@
 #include "run/probe_kinds/material_probes.hpp"
 #include "run/probe_kinds/pressure_probes.hpp"
 #include "run/probe_kinds/probe_kind.hpp"
+#include "run/probe_kinds/rigid_body_probes.hpp"
 
 #include <stdexcept>
 #include <string_view>
@@ -43,6 +44,7 @@ constexpr ProbeKindEntry<Dim> kTable[] = {
     {"kinetic_energy", make<KineticEnergyProbe<Dim>, Dim>},
     {"water_height", make<WaterHeightProbe<Dim>, Dim>},
     {"wave_gauge", make<WaveGaugeProbe<Dim>, Dim>},
+    {"rigid_body", make<RigidBodyProbe<Dim>, Dim>},
 };
 
 }  // namespace

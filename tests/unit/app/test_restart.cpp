@@ -250,6 +250,15 @@ TEST(Restart, ThreeDimensionalRunsAreBitForBit) {
                                 "--set output.vtk=true");
 }
 
+// A free rigid body (issue 19): its state (centre, velocity, angle, angular momentum) and mass
+// properties are in the checkpoint; the floating box heaving through the checkpoint continues bit
+// for bit, its rigid_body probe included.
+TEST(Restart, FreeRigidBodyRunIsBitForBit) {
+  expect_restart_is_bit_for_bit("rigid_body", kSource + "/examples/floating/floating_box.toml",
+                                "--set simulation.end_time_s=0.04 --set output.checkpoint_interval_s=0.02 "
+                                "--set output.interval_s=0.02");
+}
+
 // The light plate under still water (tests/stability/plate_floor.toml): steps are retried and the
 // coupling's residual cap holds while the checkpoint is written (docs/coupling.md §9); both caps, the
 // retry log and the capped-step count continue from it.

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <stdexcept>
 
 using namespace mpsfsi;
@@ -36,7 +38,7 @@ TEST(ProbeKinds, EveryKindDeclaresWhatItNeeds) {
   for (std::size_t k = 0; k < s.probes.size(); ++k) {
     const std::string& q = s.probes[k].quantity;
     const ProbeNeeds n = sampler.needs(k);
-    EXPECT_EQ(n.solid_model, q == "displacement" || q == "deflection" || q == "strain") << q;
+    EXPECT_EQ(n.solid_model, q == "displacement" || q == "deflection" || q == "strain" || q == "rigid_body") << q;
     EXPECT_EQ(n.strain_output, q == "strain") << q;
     EXPECT_EQ(n.accumulator, q == "impulse") << q;
   }
@@ -208,4 +210,78 @@ TEST(ProbeKinds, WaveGaugeMovesContinuouslyWithTheTopParticle) {
     }
     previous = h;
   }
+}
+
+// rigid_body: a block of solid particles moved rigidly (rotated by R about its centre, translated,
+// with the velocity field V + omega x r) reads back its centre, orientation, V and omega exactly,
+// and the torque of an external force couple.
+namespace {
+
+template <int Dim>
+void expect_rigid_motion_read_back(const Mat<Dim>& R, const Vec<3>& rotation_vector, const Vec<Dim>& shift,
+                                   const Vec<Dim>& V, const Vec<3>& omega) {
+  const Real l0 = 0.01;
+  ParticleSystem<Dim> ps;
+  Vec<Dim> hi = Vec<Dim>::Constant(0.04);
+  hi[0] = 0.08;
+  ps.add_particles(Kind::Solid, fill_box<Dim>(Vec<Dim>::Zero(), hi, l0), 0);
+  ps.sort_by_kind();
+  auto X = ps.fields().template add<Vec<Dim>>({"solid_reference_position", "m", false, true, "X"}, Vec<Dim>::Zero());
+  auto fe = ps.fields().template add<Vec<Dim>>({"solid_external_force", "N", false, true, "f"}, Vec<Dim>::Zero());
+  const Vec<Dim> c0 = 0.5 * hi;
+  auto x = ps[ps.position];
+  auto v = ps[ps.velocity];
+  for (Index i = 0; i < ps.size(); ++i) {
+    ps[X][i] = x[i];
+    x[i] = c0 + shift + R * (x[i] - c0);
+    Vec<3> r3 = Vec<3>::Zero();
+    r3.template head<Dim>() = x[i] - c0 - shift;
+    v[i] = V + omega.cross(r3).template head<Dim>();
+  }
+  ps[fe][0] = Vec<Dim>::Unit(1);  // a couple: +y at particle 0, -y at the last one
+  ps[fe][ps.size() - 1] = -Vec<Dim>::Unit(1);
+  Vec<3> ra = Vec<3>::Zero(), rb = Vec<3>::Zero();
+  ra.template head<Dim>() = x[0] - c0 - shift;
+  rb.template head<Dim>() = x[ps.size() - 1] - c0 - shift;
+  const Vec<3> torque = ra.cross(Vec<3>::Unit(1)) - rb.cross(Vec<3>::Unit(1));
+  BodySpec b;
+  b.name = "box";
+  b.kind = BodyKind::Solid;
+  Scene s;
+  s.dimension = Dim;
+  s.particle_spacing_m = l0;
+  s.bodies = {b};
+  s.probes = {ProbeSpec{"box", "rigid_body", {0, 0, 0}, 0, 0, "box"}};
+  const ProbeSampler<Dim> sampler(s, ps);
+  const auto out = sampler.sample(ps, 0.0);
+  const std::size_t na = Dim == 2 ? 1 : 3;
+  ASSERT_EQ(out.size(), sampler.columns().size());
+  ASSERT_EQ(out.size(), 2 * Dim + 3 * na);
+  std::size_t k = 0;
+  for (int d = 0; d < Dim; ++d) EXPECT_NEAR(out[k++], c0[d] + shift[d], 1e-14) << "centre " << d;
+  if constexpr (Dim == 2) {
+    EXPECT_NEAR(out[k++], rotation_vector.z(), 1e-13) << "angle";
+  } else {
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(out[k++], rotation_vector[d], 1e-12) << "rotation " << d;
+  }
+  for (int d = 0; d < Dim; ++d) EXPECT_NEAR(out[k++], V[d], 1e-13) << "velocity " << d;
+  if constexpr (Dim == 2) {
+    EXPECT_NEAR(out[k++], omega.z(), 1e-12) << "omega";
+    EXPECT_NEAR(out[k++], torque.z(), 1e-14) << "torque";
+  } else {
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(out[k++], omega[d], 1e-12) << "omega " << d;
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(out[k++], torque[d], 1e-14) << "torque " << d;
+  }
+}
+
+}  // namespace
+
+TEST(ProbeKinds, RigidBodyReadsBackTheRigidMotionOfItsParticles) {
+  const Real a = 0.7;
+  Mat<2> R2;
+  R2 << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  expect_rigid_motion_read_back<2>(R2, Vec<3>(0, 0, a), Vec<2>(0.3, -0.1), Vec<2>(1.0, -2.0), Vec<3>(0, 0, 3.0));
+  const Vec<3> rv = 0.9 * Vec<3>(1, -2, 2).normalized();
+  const Mat<3> R3 = Eigen::AngleAxis<Real>(rv.norm(), rv.normalized()).toRotationMatrix();
+  expect_rigid_motion_read_back<3>(R3, rv, Vec<3>(0.1, 0.2, -0.3), Vec<3>(0.5, -1.0, 2.0), Vec<3>(1.0, -2.0, 0.5));
 }

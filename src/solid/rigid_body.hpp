@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// A free rigid body made of solid particles (issue 19; docs/rigid_bodies.md): Newton-Euler motion of
+// the body as a whole, driven by the sum of the forces on its particles (the coupling's fluid force,
+// the reaction of the fluid's pair terms, gravity).
+//
+//   M dV/dt = F = sum_i f_i,          dL/dt = T = sum_i (x_i - c) x f_i,     omega = I_w^-1 L,
+//   x_i = c + R (X_i - C_0),          v_i = V + omega x (x_i - c),          I_w = R I_0 R^T,
+//
+// M = sum m_i, C_0 = sum m_i X_i / M (reference centre of mass), I_0 the inertia about C_0 in the
+// reference orientation, each particle counted as a square (2D) or cube (3D) of side l0: its own
+// m l0^2 / 6 about every axis added to the point-mass sum, so that a box of particles has the
+// inertia of the continuous box exactly (sum over the lattice of x^2 = M (a^2 - l0^2) / 12 per axis).
+// 2D: the rotation is an angle theta and L a scalar (about z); 3D: a unit quaternion q and L in the
+// world frame.
+//
+// Integration (ElasticSolid's velocity Verlet, kick-drift-kick, with f_i held over the sub-step):
+//   V += h/2 F/M, L += h/2 T;   c += h V;   rotation by h omega_half;   forces at x^{n+1};   V += h/2 F/M, L += h/2 T.
+// 2D: theta += h L / I (exact for a constant L). 3D: omega_half = I_w(q_half)^-1 L with q_half the
+// orientation rotated by h/2 omega(q^n), then q^{n+1} = exp(h omega_half / 2) q^n, renormalised (an
+// explicit midpoint rule: second order; a torque-free body keeps L exactly and its energy to O(h^2),
+// tests/unit/solid/test_rigid_body.cpp). The body's state (c, V, rotation, L) and its mass
+// properties are checkpointed, so a restart continues bit for bit.
+#pragma once
+
+#include "core/types.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <span>
+#include <stdexcept>
+#include <type_traits>
+
+namespace mpsfsi {
+
+template <int Dim>
+class RigidBody {
+ public:
+  using VecD = Vec<Dim>;
+  using MatD = Mat<Dim>;
+  /// Angular quantities: a scalar about z in 2D, a vector in 3D.
+  using Angular = std::conditional_t<Dim == 2, Real, Vec<3>>;
+  /// Orientation: the angle [rad] in 2D, a unit quaternion in 3D.
+  using Orientation = std::conditional_t<Dim == 2, Real, Eigen::Quaternion<Real>>;
+  /// Inertia about the centre of mass in the reference orientation [kg m^2; 2D: kg m^2 per metre].
+  using Inertia = std::conditional_t<Dim == 2, Real, Mat<3>>;
+
+  struct State {
+    VecD centre_m = VecD::Zero();           ///< c, the centre of mass
+    VecD velocity_m_s = VecD::Zero();       ///< V
+    Orientation orientation = identity();   ///< R relative to the reference
+    Angular angular_momentum_kg_m2_s = zero_angular();  ///< L about c (world frame)
+  };
+  struct MassProperties {
+    Real mass_kg = 0;                        ///< M [kg; 2D: kg/m]
+    VecD reference_centre_m = VecD::Zero();  ///< C_0
+    Inertia inertia_kg_m2 = zero_inertia();  ///< I_0
+  };
+
+  RigidBody() = default;
+  RigidBody(const MassProperties& mass, const State& state) : mass_(mass), state_(state) { check(); }
+
+  /// Mass properties of particles of masses m [kg] at reference positions X [m] (side l0 each), and
+  /// the rigid state that fits their current positions x and velocities v best: c = sum m x / M,
+  /// V = sum m v / M, omega from sum m r x (v - V) = J omega with J = sum m (|r|^2 1 - r r^T) of the
+  /// points (exact where v = V + omega x r), and L = I_0 omega (the particles' own spin counted); the
+  /// orientation is the reference one (x = X is expected at t = 0).
+  static RigidBody from_particles(std::span<const Real> m, std::span<const VecD> X, std::span<const VecD> x,
+                                  std::span<const VecD> v, Real l0) {
+    if (m.empty() || m.size() != X.size() || m.size() != x.size() || m.size() != v.size())
+      throw std::invalid_argument("RigidBody: expected one mass, reference and current position, velocity per particle");
+    MassProperties mp;
+    State st;
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      mp.mass_kg += m[k];
+      mp.reference_centre_m += m[k] * X[k];
+      st.centre_m += m[k] * x[k];
+      st.velocity_m_s += m[k] * v[k];
+    }
+    mp.reference_centre_m /= mp.mass_kg;
+    st.centre_m /= mp.mass_kg;
+    st.velocity_m_s /= mp.mass_kg;
+    const Real own = l0 * l0 / 6;  // a square / cube of side l0 about its centre, per unit mass
+    Inertia J = zero_inertia();    // of the points, about c
+    Angular Lp = zero_angular();   // sum m r x (v - V)
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      const VecD r0 = X[k] - mp.reference_centre_m;
+      const VecD r = x[k] - st.centre_m;
+      Lp += m[k] * cross(r, v[k] - st.velocity_m_s);
+      if constexpr (Dim == 2) {
+        mp.inertia_kg_m2 += m[k] * (r0.squaredNorm() + own);
+        J += m[k] * r.squaredNorm();
+      } else {
+        mp.inertia_kg_m2 += m[k] * ((r0.squaredNorm() + own) * Mat<3>::Identity() - r0 * r0.transpose());
+        J += m[k] * (r.squaredNorm() * Mat<3>::Identity() - r * r.transpose());
+      }
+    }
+    if constexpr (Dim == 2) {
+      st.angular_momentum_kg_m2_s = J > 0 ? mp.inertia_kg_m2 * Lp / J : 0.0;
+    } else {
+      if (J.determinant() > 0) st.angular_momentum_kg_m2_s = mp.inertia_kg_m2 * Vec<3>(J.ldlt().solve(Lp));
+    }
+    return RigidBody(mp, st);
+  }
+
+  [[nodiscard]] const MassProperties& mass_properties() const { return mass_; }
+  [[nodiscard]] const State& state() const { return state_; }
+  void set_state(const State& s) { state_ = s; }
+  void set_mass_properties(const MassProperties& m) {
+    mass_ = m;
+    check();
+  }
+
+  /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre).
+  void kick(const VecD& force_n, const Angular& torque_n_m, Real dt) {
+    state_.velocity_m_s += (dt / mass_.mass_kg) * force_n;
+    state_.angular_momentum_kg_m2_s += dt * torque_n_m;
+  }
+  /// c += dt V and the rotation over dt (the file's comment).
+  void drift(Real dt) {
+    state_.centre_m += dt * state_.velocity_m_s;
+    if constexpr (Dim == 2) {
+      state_.orientation += dt * state_.angular_momentum_kg_m2_s / mass_.inertia_kg_m2;
+    } else {
+      const Eigen::Quaternion<Real> q0 = state_.orientation;
+      const Eigen::Quaternion<Real> q_half = rotated(q0, angular_velocity(q0), 0.5 * dt);
+      state_.orientation = rotated(q0, angular_velocity(q_half), dt);
+    }
+  }
+
+  /// R: the rotation from the reference orientation.
+  [[nodiscard]] MatD rotation() const {
+    if constexpr (Dim == 2) {
+      const Real c = std::cos(state_.orientation), s = std::sin(state_.orientation);
+      MatD R;
+      R << c, -s, s, c;
+      return R;
+    } else {
+      return state_.orientation.toRotationMatrix();
+    }
+  }
+  /// omega = I_w^-1 L [rad/s].
+  [[nodiscard]] Angular angular_velocity() const { return angular_velocity(state_.orientation); }
+  /// x = c + R (X - C_0) for the reference position X.
+  [[nodiscard]] VecD position_of(const VecD& X, const MatD& R) const {
+    return state_.centre_m + R * (X - mass_.reference_centre_m);
+  }
+  /// v = V + omega x (x - c) at the current position x.
+  [[nodiscard]] VecD velocity_at(const VecD& x, const Angular& omega) const {
+    const VecD r = x - state_.centre_m;
+    if constexpr (Dim == 2) {
+      return state_.velocity_m_s + omega * VecD(-r.y(), r.x());
+    } else {
+      return state_.velocity_m_s + omega.cross(r);
+    }
+  }
+  /// Kinetic energy M |V|^2 / 2 + L . omega / 2 [J; 2D: J/m].
+  [[nodiscard]] Real kinetic_energy_j() const {
+    const Angular w = angular_velocity();
+    if constexpr (Dim == 2) {
+      return 0.5 * mass_.mass_kg * state_.velocity_m_s.squaredNorm() + 0.5 * state_.angular_momentum_kg_m2_s * w;
+    } else {
+      return 0.5 * mass_.mass_kg * state_.velocity_m_s.squaredNorm() + 0.5 * state_.angular_momentum_kg_m2_s.dot(w);
+    }
+  }
+
+  /// r x f: a scalar (z) in 2D, a vector in 3D.
+  static Angular cross(const VecD& r, const VecD& f) {
+    if constexpr (Dim == 2) {
+      return r.x() * f.y() - r.y() * f.x();
+    } else {
+      return r.cross(f);
+    }
+  }
+  static Angular zero_angular() {
+    if constexpr (Dim == 2) {
+      return 0.0;
+    } else {
+      return Vec<3>::Zero();
+    }
+  }
+
+ private:
+  static Orientation identity() {
+    if constexpr (Dim == 2) {
+      return 0.0;
+    } else {
+      return Eigen::Quaternion<Real>::Identity();
+    }
+  }
+  static Inertia zero_inertia() {
+    if constexpr (Dim == 2) {
+      return 0.0;
+    } else {
+      return Mat<3>::Zero();
+    }
+  }
+  void check() const {
+    bool ok = mass_.mass_kg > 0;
+    if constexpr (Dim == 2) {
+      ok = ok && mass_.inertia_kg_m2 > 0;
+    } else {
+      ok = ok && mass_.inertia_kg_m2.determinant() > 0;
+    }
+    if (!ok) throw std::invalid_argument("RigidBody: the mass and the inertia must be positive");
+  }
+  [[nodiscard]] Angular angular_velocity(const Orientation& q) const {
+    if constexpr (Dim == 2) {
+      (void)q;
+      return state_.angular_momentum_kg_m2_s / mass_.inertia_kg_m2;
+    } else {
+      const Mat<3> R = q.toRotationMatrix();
+      // omega = R I_0^-1 R^T L (I_0 symmetric positive definite: an LDLT solve)
+      return R * mass_.inertia_kg_m2.ldlt().solve(R.transpose() * state_.angular_momentum_kg_m2_s);
+    }
+  }
+  /// exp(dt omega / 2) q: q rotated by the angle dt |omega| about omega.
+  static Eigen::Quaternion<Real> rotated(const Eigen::Quaternion<Real>& q, const Vec<3>& omega, Real dt) {
+    const Real angle = dt * omega.norm();
+    if (!(angle > 0)) return q;
+    Eigen::Quaternion<Real> r(Eigen::AngleAxis<Real>(angle, omega.normalized()) * q);
+    r.normalize();
+    return r;
+  }
+
+  MassProperties mass_;
+  State state_;
+};
+
+}  // namespace mpsfsi

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+// Free rigid bodies (solid/rigid_body.hpp, ElasticSolid::make_rigid; issue 19): Newton-Euler motion
+// of a body of solid particles. Facts checked: a body in free flight under gravity follows the
+// parabola and spins at constant rate exactly (velocity Verlet is exact for constant force and
+// torque-free spin in 2D); a couple spins a box up at T / I with I the continuous box's inertia
+// M (a^2 + b^2) / 12 (the particles' own inertia counted); the particles stay a rigid copy of the
+// reference; in 3D a torque-free asymmetric box keeps its angular momentum to round-off and its
+// energy to O(h^2) (the error falls 4x when h halves).
+#include "solid_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mpsfsi {
+namespace {
+
+const auto kAll = [](const auto&, std::int32_t) { return true; };
+
+// Max over particle pairs (i, 0), (i, i+1) of | |x_i - x_j| - |X_i - X_j| |: 0 for a rigid motion.
+template <int Dim>
+Real rigidity_error(const ParticleSystem<Dim>& ps, const ElasticSolid<Dim>& solid) {
+  const auto x = ps[ps.position];
+  const auto X = ps[solid.reference_position_field()];
+  const Range s = ps.range(Kind::Solid);
+  Real e = 0;
+  for (Index i = s.begin + 1; i < s.end; ++i) {
+    e = std::max(e, std::abs((x[i] - x[s.begin]).norm() - (X[i] - X[s.begin]).norm()));
+    e = std::max(e, std::abs((x[i] - x[i - 1]).norm() - (X[i] - X[i - 1]).norm()));
+  }
+  return e;
+}
+
+TEST(FreeRigidBody, FreeFlightIsTheParabolaAndSpinIsUniform) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.04), l0);  // centre (0.05, 0.02)
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -9.81, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  // initial rigid velocity field V + omega x r
+  const Vec<2> V(1.5, 2.0), c0(0.05, 0.02);
+  const Real omega = 3.0;
+  auto v = ps[ps.velocity];
+  const auto x0 = ps[ps.position];
+  for (Index i = 0; i < ps.size(); ++i) v[i] = V + omega * Vec<2>(-(x0[i] - c0).y(), (x0[i] - c0).x());
+  ASSERT_EQ(solid->make_rigid(kAll), ps.count(Kind::Solid));
+  EXPECT_EQ(solid->stable_dt(), std::numeric_limits<Real>::infinity());  // no elastic particle left
+  const auto& body = solid->rigid_bodies().at(0);
+  EXPECT_NEAR((body.state().centre_m - c0).norm(), 0, 1e-15);
+  EXPECT_NEAR(body.angular_velocity(), omega, 1e-12);
+  const Real dt = 1e-3;
+  for (int k = 0; k < 200; ++k) solid->advance(dt);
+  const Real t = 0.2;
+  const Vec<2> g(0, -9.81);
+  const Vec<2> c = c0 + V * t + 0.5 * g * t * t;
+  EXPECT_NEAR((solid->rigid_bodies()[0].state().centre_m - c).norm(), 0, 1e-12);
+  EXPECT_NEAR((solid->rigid_bodies()[0].state().velocity_m_s - (V + g * t)).norm(), 0, 1e-12);
+  EXPECT_NEAR(solid->rigid_bodies()[0].state().orientation, omega * t, 1e-12);
+  EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+  // The particles' mean is the centre; their momentum is M V (every pair term equal and opposite).
+  const SolidTotals<2> tot = solid->totals();
+  const Real M = solid->rigid_bodies()[0].mass_properties().mass_kg;
+  EXPECT_NEAR((tot.linear_momentum_kg_m_s - M * (V + g * t)).norm(), 0, 1e-12 * M);
+}
+
+TEST(FreeRigidBody, ACoupleSpinsABoxUpAtTorqueOverTheContinuousInertia) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01, a = 0.1, b = 0.04;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(a, b), l0);
+  auto solid = test::make_solid<2>(ps, l0);  // no gravity
+  ASSERT_GT(solid->make_rigid(kAll), 0);
+  const auto& mp = solid->rigid_bodies()[0].mass_properties();
+  const Real M = 1000.0 * a * b;  // rho = 1000 (test_material)
+  EXPECT_NEAR(mp.mass_kg, M, 1e-12 * M);
+  EXPECT_NEAR(mp.inertia_kg_m2, M * (a * a + b * b) / 12, 1e-12 * M * a * a);  // the continuous box
+  // A couple: +f y at the particle nearest (a, b/2), -f y at the one nearest (0, b/2): T = f (a - l0).
+  auto fe = ps[solid->external_force_field()];
+  const auto x = ps[ps.position];
+  Index right = 0, left = 0;
+  for (Index i = 0; i < ps.size(); ++i) {
+    if ((x[i] - Vec<2>(a, b / 2)).norm() < (x[right] - Vec<2>(a, b / 2)).norm()) right = i;
+    if ((x[i] - Vec<2>(0, b / 2)).norm() < (x[left] - Vec<2>(0, b / 2)).norm()) left = i;
+  }
+  const Real f = 0.01;
+  fe[right] = Vec<2>(0, f);
+  fe[left] = Vec<2>(0, -f);
+  const Real arm = x[right].x() - x[left].x();
+  // A short time (the angle stays small: the torque of the held forces barely changes).
+  const Real dt = 1e-4;
+  for (int k = 0; k < 10; ++k) solid->advance(dt);
+  const Real I = M * (a * a + b * b) / 12;
+  const Real w = solid->rigid_bodies()[0].angular_velocity();
+  EXPECT_NEAR(w, f * arm / I * 1e-3, 1e-6 * f * arm / I * 1e-3);
+  EXPECT_NEAR(solid->rigid_bodies()[0].state().velocity_m_s.norm(), 0, 1e-15);  // a pure couple
+  EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+}
+
+// Torque-free 3D box with sides 3:2:1, spun about the axis of the largest inertia plus a small
+// component about the others: L stays constant, the energy L . omega / 2 to O(h^2).
+Real torque_free_energy_error(Real dt, Real& L_drift) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<3> ps;
+  test::add_solid_box<3>(ps, Vec<3>(0, 0, 0), Vec<3>(0.06, 0.04, 0.02), l0);
+  auto solid = test::make_solid<3>(ps, l0);
+  const Vec<3> c0(0.03, 0.02, 0.01), w0(0.3, 0.5, 6.0);
+  auto v = ps[ps.velocity];
+  const auto x = ps[ps.position];
+  for (Index i = 0; i < ps.size(); ++i) v[i] = w0.cross(x[i] - c0);
+  solid->make_rigid(kAll);
+  const RigidBody<3>& body = solid->rigid_bodies()[0];
+  const Vec<3> L0 = body.state().angular_momentum_kg_m2_s;
+  const Real E0 = body.kinetic_energy_j();
+  const int n = static_cast<int>(std::lround(1.0 / dt));
+  Real e = 0;
+  L_drift = 0;
+  for (int k = 0; k < n; ++k) {
+    solid->advance(dt);
+    e = std::max(e, std::abs(body.kinetic_energy_j() - E0) / E0);
+    L_drift = std::max(L_drift, (body.state().angular_momentum_kg_m2_s - L0).norm() / L0.norm());
+  }
+  EXPECT_LT(rigidity_error(ps, *solid), 1e-12);
+  // The particles' energy (their own spin added, ElasticSolid::totals) is the body's.
+  EXPECT_NEAR(solid->totals().kinetic_energy_j, body.kinetic_energy_j(), 1e-9 * E0);
+  return e;
+}
+
+TEST(FreeRigidBody, TorqueFreeBoxKeepsAngularMomentumAndEnergyToSecondOrder) {
+  Real dL1 = 0, dL2 = 0;
+  const Real e1 = torque_free_energy_error(2e-3, dL1);
+  const Real e2 = torque_free_energy_error(1e-3, dL2);
+  EXPECT_LT(dL1, 1e-13);
+  EXPECT_LT(dL2, 1e-13);
+  EXPECT_LT(e1, 1e-3);  // one second: about one turn per second about z
+  const Real order = std::log2(e1 / e2);
+  EXPECT_GT(order, 1.8) << "energy errors " << e1 << " and " << e2;
+  EXPECT_LT(order, 2.2) << "energy errors " << e1 << " and " << e2;
+}
+
+// Sub-iterations redo a step from the saved integrator state: the rigid body comes back too.
+TEST(FreeRigidBody, IntegratorStateRestoresTheBody) {
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.04, 0.04), l0);
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -9.81, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  solid->make_rigid(kAll);
+  const auto saved = solid->integrator_state();
+  const auto x_saved = std::vector<Vec<2>>(ps[ps.position].begin(), ps[ps.position].end());
+  const auto v_saved = std::vector<Vec<2>>(ps[ps.velocity].begin(), ps[ps.velocity].end());
+  solid->advance(1e-3);
+  const Vec<2> c1 = solid->rigid_bodies()[0].state().centre_m;
+  std::copy(x_saved.begin(), x_saved.end(), ps[ps.position].begin());
+  std::copy(v_saved.begin(), v_saved.end(), ps[ps.velocity].begin());
+  solid->restore_integrator_state(saved);
+  solid->advance(1e-3);
+  EXPECT_EQ(solid->rigid_bodies()[0].state().centre_m, c1);  // bit for bit
+}
+
+}  // namespace
+}  // namespace mpsfsi
