@@ -243,6 +243,10 @@ TEST(Restart, ThreeDimensionalRunsAreBitForBit) {
   expect_restart_is_bit_for_bit("periodic_slab_3d", kSource + "/tests/validation/dam_break_periodic_slab.toml",
                                 "--set simulation.end_time_s=0.01 --set output.checkpoint_interval_s=0.005 "
                                 "--set output.interval_s=0.005");
+  // A free rigid body in 3D (quaternion and angular momentum in the checkpoint).
+  expect_restart_is_bit_for_bit("rigid_body_3d", kSource + "/tests/validation/floating_box_3d.toml",
+                                "--set simulation.end_time_s=0.02 --set output.checkpoint_interval_s=0.01 "
+                                "--set output.interval_s=0.01");
   expect_restart_is_bit_for_bit("coupled_3d", kSource + "/tests/stability/plate_floor_3d.toml",
                                 "--set material.light.density_kg_m3=2700 --set simulation.particle_spacing_m=0.02 "
                                 "--set probe.0.radius_m=0.02 --set simulation.end_time_s=0.02 "
