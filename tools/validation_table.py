@@ -268,15 +268,21 @@ def water_hammer(out, rows):
 def floating_box(out, rows):
     rs = rows["floating_box"]
     m = re.search(r"^extrapolated draft \(order ([0-9.]+) from the three finest, GCI ([0-9.]+) mm\): ([0-9.]+) m, ([-+0-9.]+) %", out, re.M)
-    ext = f"; extrapolated (order {m.group(1)}, GCI {m.group(2)} mm) {m.group(3)} m, {m.group(4)} %" if m else "; no extrapolation"
+    ext = f"; extrapolated (order {m.group(1)}, GCI {m.group(2)} mm) {m.group(4)} %" if m else "; no extrapolation"
+    band = re.search(r"\(band ([0-9.]+)-([0-9.]+) s\)", out)
+    fin = rs[-1]
+    T = num(fin["heave_period_s"])
+    in_band = band is not None and T is not None and float(band.group(1)) <= T <= float(band.group(2))
     return dict(l0=joined(rs, "l0_m", ".3g"), particles=ints(rs, "particles"), steps=ints(rs, "steps"),
                 wall_s=[num(r["wall_s"]) for r in rs],
                 error="draft / (ρ_b/ρ_w) H − 1: " + " / ".join(pct(num(r["draft_err"]), "+.2f") for r in rs) + " %" + ext
-                      + "; the box floats about l0/2 deep (the free surface's hydrostatic offset ρ g l0/2); heave period "
-                      + joined(rs, "heave_period_s", ".3f") + " s, added-mass coefficient " + joined(rs, "added_mass_coefficient", ".2f")
-                      + " of ρπB²/8; largest roll " + joined(rs, "max_roll_rad", ".3f") + " rad",
-                target="draft extrapolated from three l0 within 1 % of Archimedes' 0.05 m (issue 19)",
-                met=bool(m) and abs(float(m.group(4))) <= 1.0)
+                      + " (the boundary's offset, " + joined(rs, "draft_offset_l0", ".2f") + " l0); mean force / Mg − 1: "
+                      + " / ".join(pct(num(r["force_err"]), "+.2f") for r in rs) + " %; heave period "
+                      + joined(rs, "heave_period_s", ".3f") + " s (C33 " + joined(rs, "added_mass_coefficient", ".2f")
+                      + "), damping ratio " + joined(rs, "damping_ratio", ".2f") + "; rotation held",
+                target="draft within 1 % of Archimedes' 0.10 m extrapolated (issue 19), heave period in 0.829–0.936 s "
+                       "(C33 = 0.6–1.0, Vugts 1968) at the finest l0",
+                met=bool(m) and abs(float(m.group(4))) <= 1.0 and in_band)
 
 
 def solitary_wave(out, rows):
@@ -431,7 +437,8 @@ CASES = [
      "validate_water_hammer.py", [], water_hammer, "water_hammer"),
     ("solitary_wave", "solitary wave from a Goring piston, H = 0.0343 m on h = 0.114 m (seed 001), 2D, 0–3.4 s",
      "validate_solitary_wave.py", [], solitary_wave, "solitary_wave"),
-    ("floating_box", "free rigid box floating in still water (Archimedes), B = 0.2 m, H = 0.1 m, ρ_b/ρ_w = 0.5, 2D, 0–3 s",
+    ("floating_box", "rigid box released 20 % above its draft, free in heave (Ren et al. 2015's box: B = 0.3 m, "
+     "H = 0.2 m, ρ_b/ρ_w = 0.5, water 0.4 m), 2D, fitted over 0.15–1.8 s",
      "validate_floating_box.py", [], floating_box, "floating_box"),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",

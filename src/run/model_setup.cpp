@@ -5,6 +5,7 @@
 #include "run/build_particles.hpp"
 #include "run/motion_laws.hpp"
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -64,7 +65,14 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
       continue;
     }
     if (body.motion == BodyMotion::Rigid) {  // a free rigid body (solid/rigid_body.hpp)
-      solid->make_rigid(whole_body);
+      std::array<bool, Dim> held{};
+      bool held_rotation = false;
+      for (const std::string& a : body.rigid_locked) {
+        if (a == "rotation") held_rotation = true;
+        const int d = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+        if (d >= 0 && d < Dim) held[static_cast<std::size_t>(d)] = true;
+      }
+      solid->make_rigid(whole_body, held, held_rotation);
       continue;
     }
     const Vec<Dim> v = to_vec<Dim>(body.velocity_m_s);

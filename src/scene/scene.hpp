@@ -101,6 +101,9 @@ struct BodySpec {
   std::string material;  ///< solid material preset or name of a [material.NAME] table; empty for fluid/wall
   BodyMotion motion = BodyMotion::Free;  ///< solid only
   MotionLawSpec motion_law;              ///< motion = prescribed: the translation law added to velocity_m_s
+  /// motion = rigid: the degrees of freedom held ("x", "y", "z": that velocity component stays 0;
+  /// "rotation": the orientation stays the initial one)
+  std::vector<std::string> rigid_locked;
   std::string panels = "both";  ///< wedge: "right" keeps only the half x > keel_x of a symmetric scene
   /// Initial velocity field added to velocity_m_s: "uniform" (nothing added) or "cantilever_mode1"
   /// (solid only: first bending mode of a cantilever clamped at x = mode_clamp_x_m, transverse along

@@ -966,6 +966,14 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
            path + ".kind = \"" + (b.kind == BodyKind::Fluid ? "fluid" : "solid") +
                "\": expected \"wall\" for shape = \"tank\" (a tank is made of wall and dummy particles)",
            "\"wall\"");
+    for (const std::string& axis : b.rigid_locked)
+      if (axis == "z" && dim == 2) {
+        const std::string e = "\"x\", \"y\" or \"rotation\" in a 2D scene";
+        fail(node_or_table(t, "rigid_locked"), path + ".rigid_locked",
+             path + ".rigid_locked = " + format_toml_value(KeyValue{b.rigid_locked}) +
+                 ": the scene is 2D: it has no axis \"z\"; expected " + e,
+             e);
+      }
     if (b.kind == BodyKind::Fluid && !scene.fluid)
       fail(node_or_table(t, "kind"), path + ".kind",
            who + " has kind = \"fluid\" but the scene has no [fluid] table; expected a [fluid] table (it switches "

@@ -451,6 +451,12 @@ TableSchema<BodySpec> body_keys() {
                         "and the force probes give); no elastic forces are computed for prescribed and fixed bodies, "
                         "the material only sets the mass.")
                   .only_when("kind", {"solid"}),
+              choice_list<S>("rigid_locked", &S::rigid_locked, {"x", "y", "z", "rotation"},
+                             "Free rigid body: the degrees of freedom held, e.g. [\"x\", \"rotation\"] for a body "
+                             "that only heaves: a listed axis keeps its velocity component 0, rotation keeps the "
+                             "initial orientation (the constraint's force and torque are whatever holds it; they do no "
+                             "work). [] (none) by default.")
+                  .only_when("motion", {"rigid"}),
               text_choice<S>("motion_law", [](auto& b) -> auto& { return b.motion_law.law; },
                              {"constant", "solitary_piston", "regular_piston", "table"},
                              "Prescribed motion: the translation s(t) along motion_axis added to velocity_m_s: "

@@ -172,7 +172,8 @@ Index ElasticSolid<Dim>::prescribe_velocity(const Selector& select, VelocityOfTi
 }
 
 template <int Dim>
-Index ElasticSolid<Dim>::make_rigid(const Selector& select) {
+Index ElasticSolid<Dim>::make_rigid(const Selector& select, const std::array<bool, Dim>& locked_translation,
+                                    bool locked_rotation) {
   if (constraint_sets_.size() >= 255) throw std::invalid_argument("at most 255 solid constraint sets");
   constraint_sets_.push_back({SolidConstraint::Rigid, {}, static_cast<int>(rigid_.size())});
   const auto value = static_cast<std::uint8_t>(constraint_sets_.size());
@@ -196,6 +197,7 @@ Index ElasticSolid<Dim>::make_rigid(const Selector& select) {
     vb.push_back(v[i]);
   }
   rigid_.push_back(RigidBody<Dim>::from_particles(m, Xb, xb, vb, l0_));
+  rigid_.back().lock(locked_translation, locked_rotation);
   // The particles move with the body from here on: their velocities are the rigid field's.
   const RigidBody<Dim>& body = rigid_.back();
   const auto omega = body.angular_velocity();

@@ -107,7 +107,9 @@ class ElasticSolid {
   /// Particles chosen by `select` form one free rigid body (rigid_body.hpp): mass, centre of mass and
   /// inertia from those particles, its velocity and angular momentum from their current velocities.
   /// Returns how many were chosen (none: no body is added).
-  Index make_rigid(const Selector& select);
+  /// locked_translation[d], locked_rotation: the degrees of freedom held (RigidBody::lock).
+  Index make_rigid(const Selector& select, const std::array<bool, Dim>& locked_translation = {},
+                   bool locked_rotation = false);
   /// The free rigid bodies, in the order make_rigid made them.
   [[nodiscard]] const std::vector<RigidBody<Dim>>& rigid_bodies() const { return rigid_; }
   /// Mass properties of rigid body r as a checkpoint holds them (a restart sets them bit for bit).

@@ -26,6 +26,8 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
+
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -111,8 +113,20 @@ class RigidBody {
     check();
   }
 
-  /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre).
-  void kick(const VecD& force_n, const Angular& torque_n_m, Real dt) {
+  /// Holds degrees of freedom: translation[d] keeps V_d = 0, rotation keeps the orientation (L = 0).
+  /// The held components of the current state are set to 0.
+  void lock(const std::array<bool, Dim>& translation, bool rotation) {
+    locked_translation_ = translation;
+    locked_rotation_ = rotation;
+    for (int d = 0; d < Dim; ++d)
+      if (translation[static_cast<std::size_t>(d)]) state_.velocity_m_s[d] = 0;
+    if (rotation) state_.angular_momentum_kg_m2_s = zero_angular();
+  }
+  /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre), but for the held components.
+  void kick(VecD force_n, Angular torque_n_m, Real dt) {
+    for (int d = 0; d < Dim; ++d)
+      if (locked_translation_[static_cast<std::size_t>(d)]) force_n[d] = 0;
+    if (locked_rotation_) torque_n_m = zero_angular();
     state_.velocity_m_s += (dt / mass_.mass_kg) * force_n;
     state_.angular_momentum_kg_m2_s += dt * torque_n_m;
   }
@@ -225,6 +239,8 @@ class RigidBody {
 
   MassProperties mass_;
   State state_;
+  std::array<bool, Dim> locked_translation_{};
+  bool locked_rotation_ = false;
 };
 
 }  // namespace mpsfsi

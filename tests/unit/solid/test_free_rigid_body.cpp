@@ -140,6 +140,33 @@ TEST(FreeRigidBody, TorqueFreeBoxKeepsAngularMomentumAndEnergyToSecondOrder) {
   EXPECT_LT(order, 2.2) << "energy errors " << e1 << " and " << e2;
 }
 
+// Held degrees of freedom (body.rigid_locked): with x and the rotation held, a sideways force and a
+// couple move nothing; gravity still drops the body, exactly as in free fall.
+TEST(FreeRigidBody, HeldDegreesOfFreedomStayPut) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.04), l0);
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -9.81, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  auto v = ps[ps.velocity];
+  for (Index i = 0; i < ps.size(); ++i) v[i] = Vec<2>(1.0, 0.0);  // a sideways start: held at 0
+  ASSERT_GT(solid->make_rigid(kAll, {true, false}, true), 0);
+  auto fe = ps[solid->external_force_field()];
+  fe[0] = Vec<2>(0.5, 0.2);  // a sideways push off the centre: force and torque
+  const Vec<2> c0 = solid->rigid_bodies()[0].state().centre_m;
+  for (int k = 0; k < 100; ++k) solid->advance(1e-3);
+  const auto& st = solid->rigid_bodies()[0].state();
+  const Real M = solid->rigid_bodies()[0].mass_properties().mass_kg;
+  const Real t = 0.1, ay = -9.81 + 0.2 / M;
+  EXPECT_EQ(st.centre_m.x(), c0.x());
+  EXPECT_EQ(st.velocity_m_s.x(), 0.0);
+  EXPECT_EQ(st.orientation, 0.0);
+  EXPECT_NEAR(st.centre_m.y(), c0.y() + 0.5 * ay * t * t, 1e-12);
+  EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+}
+
 // Sub-iterations redo a step from the saved integrator state: the rigid body comes back too.
 TEST(FreeRigidBody, IntegratorStateRestoresTheBody) {
   const Real l0 = 0.01;
