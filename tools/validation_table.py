@@ -285,6 +285,17 @@ def floating_box(out, rows):
                 met=bool(m) and abs(float(m.group(4))) <= 1.0 and in_band)
 
 
+def spring_structure(out, rows):
+    r = rows["spring_structure"][0]
+    fe, ze = num(r["f_err"]), num(r["zeta_err"])
+    return dict(l0=r["l0_m"], particles="125 solid", steps=r["steps"], wall_s=[None],
+                error=f"natural frequency {f(num(r['f_n_hz']), '.3f')} Hz, {pct(fe, '+.3f')} % of sqrt(k/M)/2π = 76 Hz; "
+                      f"damping ratio {f(num(r['zeta']), '.5f')}, {pct(ze, '+.2f')} % of c/(2√(kM)); energy balance "
+                      f"{f(num(r['energy_balance_over_ek']), '.1e')} of the initial kinetic energy",
+                target="natural frequency within 1 % (issue 19), damping ratio within 5 %",
+                met=fe is not None and abs(fe) <= 0.01 and ze is not None and abs(ze) <= 0.05)
+
+
 def solitary_wave(out, rows):
     rs = rows["solitary_wave"]
 
@@ -440,6 +451,8 @@ CASES = [
     ("floating_box", "rigid box released 20 % above its draft, free in heave (Ren et al. 2015's box: B = 0.3 m, "
      "H = 0.2 m, ρ_b/ρ_w = 0.5, water 0.4 m), 2D, fitted over 0.15–1.8 s",
      "validate_floating_box.py", [], floating_box, "floating_box"),
+    ("spring_structure", "the spring-mounted structure of seed 003, dry: a rigid 7.3 kg block on a spring-damper "
+     "(76 Hz, c = 150 N s/m), 3D, 0–0.1 s", "validate_spring_structure.py", [], spring_structure, None),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

@@ -72,7 +72,14 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
         const int d = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
         if (d >= 0 && d < Dim) held[static_cast<std::size_t>(d)] = true;
       }
-      solid->make_rigid(whole_body, held, held_rotation);
+      if (solid->make_rigid(whole_body, held, held_rotation) > 0 &&
+          (body.spring_stiffness_n_m > 0 || body.spring_damping_n_s_m > 0)) {
+        typename RigidBody<Dim>::Spring spring;
+        spring.axis = to_vec<Dim>(body.spring_axis).normalized();  // the parser checked |axis| > 0
+        spring.stiffness_n_m = body.spring_stiffness_n_m;
+        spring.damping_n_s_m = body.spring_damping_n_s_m;
+        solid->set_rigid_spring(solid->rigid_bodies().size() - 1, spring);
+      }
       continue;
     }
     const Vec<Dim> v = to_vec<Dim>(body.velocity_m_s);

@@ -37,6 +37,13 @@ void exchange_totals(HistoryArchive<Dim>& a, const std::string& p, SolidTotals<D
   a.scalar(p + "external_work_j", t.external_work_j);
   a.scalar(p + "constraint_work_j", t.constraint_work_j);
   a.scalar(p + "load_work_j", t.load_work_j);
+  // The rigid bodies' springs (since issue 19): a checkpoint written before has none.
+  for (auto [key, value] : {std::pair{"joint_energy_j", &t.joint_energy_j}, std::pair{"joint_work_j", &t.joint_work_j}}) {
+    if (a.loading())
+      *value = a.scalar_or(p + key, 0.0);
+    else
+      a.scalar(p + key, *value);
+  }
 }
 
 }  // namespace
@@ -143,7 +150,7 @@ void SolidRunModel<Dim>::after_step(const SolidStepStats& st, StepContext<Dim>& 
   const Real e = t.mechanical_energy_j();
   energy_.add(e);
   balance_error_ = std::max(balance_error_, std::abs(e - initial_totals_.mechanical_energy_j() - t.external_work_j -
-                                                     t.constraint_work_j));
+                                                     t.constraint_work_j - (t.joint_work_j - initial_totals_.joint_work_j)));
   if (!has_fluid_) {
     char line[160];
     std::snprintf(line, sizeof line, "solid %d x %.2e s  |v|max %.3g m/s  E %.4g J", st.substeps, st.substep_dt_s,
@@ -198,6 +205,10 @@ void SolidRunModel<Dim>::exchange_rigid_bodies(HistoryArchive<Dim>& a, typename 
     auto mp = bodies[r].mass_properties();
     vec("centre_m", st.centre_m);
     vec("velocity_m_s", st.velocity_m_s);
+    if (a.loading())
+      st.damper_work_j = a.scalar_or(p + "damper_work_j", 0.0);
+    else
+      a.scalar(p + "damper_work_j", st.damper_work_j);
     a.scalar(p + "mass_kg", mp.mass_kg);
     vec("reference_centre_m", mp.reference_centre_m);
     if constexpr (Dim == 2) {
@@ -235,6 +246,7 @@ std::optional<std::pair<std::string, JsonValue>> SolidRunModel<Dim>::summary(con
     o.set("strain", e.strain_energy_j);
     o.set("hourglass", e.hourglass_energy_j);
     o.set("gravity", e.gravity_energy_j);
+    if (e.joint_energy_j != 0) o.set("spring", e.joint_energy_j);
     o.set("total", e.mechanical_energy_j());
     return o;
   };
@@ -255,6 +267,7 @@ std::optional<std::pair<std::string, JsonValue>> SolidRunModel<Dim>::summary(con
   s.set("energy_final_J", energy(t));
   s.set("external_work_J", t.external_work_j);
   s.set("constraint_work_J", t.constraint_work_j);
+  if (t.joint_work_j != 0) s.set("damper_work_J", t.joint_work_j);
   s.set("mechanical_energy_J", energy_.json());
   // max over steps of |E(t) - E(0) - W_ext(t) - W_c(t)|, W_c the work of the prescribed-velocity
   // constraints: integrator error (+ damping losses when damped)

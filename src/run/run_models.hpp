@@ -55,7 +55,7 @@ class SolidRunModel final : public RunModel<Dim> {
   void exchange_history(HistoryArchive<Dim>& archive) override;
   void start_budget() override;
   [[nodiscard]] Real stored_energy_j() const override {
-    return last_totals_.strain_energy_j + last_totals_.hourglass_energy_j;
+    return last_totals_.strain_energy_j + last_totals_.hourglass_energy_j + last_totals_.joint_energy_j;
   }
   [[nodiscard]] Real work_in_j() const override { return last_totals_.constraint_work_j + last_totals_.load_work_j; }
   void update_output_fields() override { solid_->update_output_fields(); }

@@ -104,6 +104,11 @@ struct BodySpec {
   /// motion = rigid: the degrees of freedom held ("x", "y", "z": that velocity component stays 0;
   /// "rotation": the orientation stays the initial one)
   std::vector<std::string> rigid_locked;
+  /// motion = rigid: a linear spring-damper from the body's centre to its initial position along
+  /// spring_axis (solid/rigid_body.hpp; 2D: per metre of span); 0 and 0: none
+  Point spring_axis{};
+  Real spring_stiffness_n_m = 0;
+  Real spring_damping_n_s_m = 0;
   std::string panels = "both";  ///< wedge: "right" keeps only the half x > keel_x of a symmetric scene
   /// Initial velocity field added to velocity_m_s: "uniform" (nothing added) or "cantilever_mode1"
   /// (solid only: first bending mode of a cantilever clamped at x = mode_clamp_x_m, transverse along

@@ -974,6 +974,15 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
                  ": the scene is 2D: it has no axis \"z\"; expected " + e,
              e);
       }
+    if (b.spring_stiffness_n_m > 0 || b.spring_damping_n_s_m > 0) {
+      Real n2 = 0;
+      for (int a = 0; a < dim; ++a) n2 += b.spring_axis[static_cast<std::size_t>(a)] * b.spring_axis[static_cast<std::size_t>(a)];
+      if (!(n2 > 0) || !std::isfinite(n2)) {
+        const std::string e = "a non-zero direction for the spring-damper";
+        fail(node_or_table(t, "spring_axis"), path + ".spring_axis",
+             path + ".spring_axis = " + point_text(b.spring_axis, dim) + ": expected " + e, e);
+      }
+    }
     if (b.kind == BodyKind::Fluid && !scene.fluid)
       fail(node_or_table(t, "kind"), path + ".kind",
            who + " has kind = \"fluid\" but the scene has no [fluid] table; expected a [fluid] table (it switches "

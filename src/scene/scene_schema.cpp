@@ -457,6 +457,19 @@ TableSchema<BodySpec> body_keys() {
                              "initial orientation (the constraint's force and torque are whatever holds it; they do no "
                              "work). [] (none) by default.")
                   .only_when("motion", {"rigid"}),
+              number<S>("spring_stiffness_n_m", &S::spring_stiffness_n_m, "N/m", bounds::ge(0),
+                        "Free rigid body: stiffness k of a linear spring from the body's centre to its initial "
+                        "position along spring_axis (2D: per metre of span, N/m per m): the force -(k s + c ds/dt) "
+                        "on the centre, s the displacement along the axis (a structure on a force transducer; "
+                        "docs/rigid_bodies.md). 0: none.")
+                  .only_when("motion", {"rigid"}),
+              number<S>("spring_damping_n_s_m", &S::spring_damping_n_s_m, "N s/m", bounds::ge(0),
+                        "Free rigid body: damping c of the spring-damper (2D: per metre of span). 0: none.")
+                  .only_when("motion", {"rigid"}),
+              vector<S>("spring_axis", &S::spring_axis, "",
+                        "Free rigid body: the direction of the spring-damper (normalised; required with a "
+                        "spring).")
+                  .only_when("motion", {"rigid"}),
               text_choice<S>("motion_law", [](auto& b) -> auto& { return b.motion_law.law; },
                              {"constant", "solitary_piston", "regular_piston", "table"},
                              "Prescribed motion: the translation s(t) along motion_axis added to velocity_m_s: "

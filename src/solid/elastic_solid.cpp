@@ -238,9 +238,9 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
       return r;
     });
     if constexpr (Dim == 2) {
-      body.kick(a.template head<Dim>(), a[Dim], dt);
+      body.kick_with_spring(a.template head<Dim>(), a[Dim], dt);
     } else {
-      body.kick(a.template head<Dim>(), a.template tail<3>(), dt);
+      body.kick_with_spring(a.template head<Dim>(), a.template tail<3>(), dt);
     }
   }
 }
@@ -311,9 +311,12 @@ Real ElasticSolid<Dim>::max_speed_m_s() const {
 
 template <int Dim>
 Real ElasticSolid<Dim>::stable_dt(Real vmax) const {
-  if (max_wave_speed_ <= 0 || all_constrained_) return std::numeric_limits<Real>::infinity();
+  // The rigid bodies' springs (explicit: h <= C_s / omega_n), infinite without one.
+  Real spring = std::numeric_limits<Real>::infinity();
+  for (const RigidBody<Dim>& body : rigid_) spring = std::min(spring, body.spring_stable_dt(params_.time_step_safety));
+  if (max_wave_speed_ <= 0 || all_constrained_) return spring;
   if (params_.fixed_substep_dt_s > 0) return params_.fixed_substep_dt_s;  // the user's, unchecked here
-  return solid_stable_dt(params_.time_step_safety, l0_, max_wave_speed_, vmax);
+  return std::min(spring, solid_stable_dt(params_.time_step_safety, l0_, max_wave_speed_, vmax));
 }
 
 template <int Dim>
@@ -572,6 +575,8 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   // A rigid body's particles carry V + omega x r; the spin of each particle about its own centre
   // (m l0^2 / 6 per axis, in the body's inertia, rigid_body.hpp) is added here.
   for (const RigidBody<Dim>& body : rigid_) {
+    t.joint_energy_j += body.spring_energy_j();
+    t.joint_work_j += body.state().damper_work_j;
     const Real own = body.mass_properties().mass_kg * l0_ * l0_ / 6;
     const auto w = body.angular_velocity();
     if constexpr (Dim == 2) {

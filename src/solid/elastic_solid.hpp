@@ -66,8 +66,10 @@ struct SolidTotals {
   /// path (the energy a moving support or a body with prescribed motion puts into fluid and solid).
   Real constraint_work_j = 0;
   Real load_work_j = 0;          ///< work of the loads on the free particles since t = 0 (part of external_work_j)
+  Real joint_energy_j = 0;       ///< potential energy of the rigid bodies' springs, k s^2 / 2
+  Real joint_work_j = 0;         ///< work of the rigid bodies' dampers since t = 0 (<= 0)
   [[nodiscard]] Real mechanical_energy_j() const {
-    return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j;
+    return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j + joint_energy_j;
   }
 };
 
@@ -115,6 +117,12 @@ class ElasticSolid {
   /// Mass properties of rigid body r as a checkpoint holds them (a restart sets them bit for bit).
   void set_rigid_mass_properties(std::size_t r, const typename RigidBody<Dim>::MassProperties& m) {
     rigid_.at(r).set_mass_properties(m);
+  }
+  /// A spring-damper on rigid body r (RigidBody::Spring; its anchor the body's current centre when
+  /// `anchor_at_centre`). The solid's step then follows the spring (RigidBody::spring_stable_dt).
+  void set_rigid_spring(std::size_t r, typename RigidBody<Dim>::Spring spring, bool anchor_at_centre = true) {
+    if (anchor_at_centre) spring.anchor_m = rigid_.at(r).state().centre_m;
+    rigid_.at(r).set_spring(spring);
   }
   /// The particle moves by its own equations (elastic, or as part of a free rigid body), not by a
   /// constraint (clamped, prescribed): constraint field value c.

@@ -29,6 +29,7 @@
 #include <array>
 
 #include <cmath>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <type_traits>
@@ -52,6 +53,17 @@ class RigidBody {
     VecD velocity_m_s = VecD::Zero();       ///< V
     Orientation orientation = identity();   ///< R relative to the reference
     Angular angular_momentum_kg_m2_s = zero_angular();  ///< L about c (world frame)
+    Real damper_work_j = 0;  ///< work of the spring's damper since t = 0 (<= 0)
+  };
+  /// A linear spring-damper between the body's centre and its initial position, along a unit axis
+  /// (the structure on a force transducer of seed 003): F = -(k s + c ds/dt) axis with s = axis . (c -
+  /// c_0) (2D: per metre of span, k [N/m per m], c [N s/m per m]). It acts through the centre: no torque.
+  struct Spring {
+    VecD axis = VecD::Zero();  ///< unit direction
+    Real stiffness_n_m = 0;    ///< k
+    Real damping_n_s_m = 0;    ///< c
+    VecD anchor_m = VecD::Zero();  ///< c_0: where the spring is relaxed
+    [[nodiscard]] bool active() const { return stiffness_n_m > 0 || damping_n_s_m > 0; }
   };
   struct MassProperties {
     Real mass_kg = 0;                        ///< M [kg; 2D: kg/m]
@@ -121,6 +133,37 @@ class RigidBody {
     for (int d = 0; d < Dim; ++d)
       if (translation[static_cast<std::size_t>(d)]) state_.velocity_m_s[d] = 0;
     if (rotation) state_.angular_momentum_kg_m2_s = zero_angular();
+  }
+  void set_spring(const Spring& sp) { spring_ = sp; }
+  [[nodiscard]] const Spring& spring() const { return spring_; }
+  /// The spring-damper's force on the body at the current state (zero without a spring).
+  [[nodiscard]] VecD spring_force() const {
+    if (!spring_.active()) return VecD::Zero();
+    const Real s = spring_.axis.dot(state_.centre_m - spring_.anchor_m), v = spring_.axis.dot(state_.velocity_m_s);
+    return -(spring_.stiffness_n_m * s + spring_.damping_n_s_m * v) * spring_.axis;
+  }
+  /// k s^2 / 2 [J; 2D: J/m].
+  [[nodiscard]] Real spring_energy_j() const {
+    const Real s = spring_.axis.dot(state_.centre_m - spring_.anchor_m);
+    return 0.5 * spring_.stiffness_n_m * s * s;
+  }
+  /// The largest step of the explicit spring: h <= safety / omega_n, omega_n = sqrt(k / M) (velocity
+  /// Verlet, stable for omega h < 2; at safety 0.2 the frequency error (omega h)^2 / 24 is 0.17 %);
+  /// infinite without a spring.
+  [[nodiscard]] Real spring_stable_dt(Real safety) const {
+    if (!(spring_.stiffness_n_m > 0)) return std::numeric_limits<Real>::infinity();
+    return safety / std::sqrt(spring_.stiffness_n_m / mass_.mass_kg);
+  }
+  /// The kick with the spring-damper's force added: V += dt (F + F_spring) / M, and the damper's work
+  /// in it, F_d dt (v_before + v_after) / 2 along the axis with F_d = -c v_before (the kinetic energy
+  /// the damper's impulse takes, so that the energy balance closes to the integrator's O(h^2)).
+  void kick_with_spring(const VecD& force_n, const Angular& torque_n_m, Real dt) {
+    const Real v_before = spring_.axis.dot(state_.velocity_m_s);
+    kick(force_n + spring_force(), torque_n_m, dt);
+    if (spring_.damping_n_s_m > 0) {
+      const Real v_after = spring_.axis.dot(state_.velocity_m_s);
+      state_.damper_work_j -= spring_.damping_n_s_m * v_before * dt * 0.5 * (v_before + v_after);
+    }
   }
   /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre), but for the held components.
   void kick(VecD force_n, Angular torque_n_m, Real dt) {
@@ -241,6 +284,7 @@ class RigidBody {
   State state_;
   std::array<bool, Dim> locked_translation_{};
   bool locked_rotation_ = false;
+  Spring spring_;
 };
 
 }  // namespace mpsfsi

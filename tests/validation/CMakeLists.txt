@@ -301,3 +301,14 @@ add_test(NAME validation.floating_box_coarse
                  --out ${CMAKE_CURRENT_BINARY_DIR}/floating_box --l0 0.01 --end-time 1.8 --no-period-band --threads 1
                  ${mpsfsi_plot_arg})
 set_tests_properties(validation.floating_box_coarse PROPERTIES LABELS validation TIMEOUT 900)
+
+# The spring-mounted structure of seed 003, dry (examples/debris/spring_structure_dry.toml;
+# tools/validate_spring_structure.py; issue 19): a rigid 7.3 kg block on a spring-damper, 76 Hz and
+# c = 150 N s/m, rings down (125 particles, 500 steps, a second). Its natural frequency within 1 % of
+# sqrt(k/M)/2 pi (the issue's band) and its damping ratio within 5 % of c/(2 sqrt(kM)) = 0.0215: a
+# wrong mass, stiffness or damper sign misses by far. Measured +0.09 % and +0.12 %.
+add_test(NAME validation.spring_structure_dry
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_spring_structure.py
+                 --binary $<TARGET_FILE:mpsfsi_app> --out ${CMAKE_CURRENT_BINARY_DIR}/spring_structure --threads 1
+                 ${mpsfsi_plot_arg})
+set_tests_properties(validation.spring_structure_dry PROPERTIES LABELS validation TIMEOUT 120)

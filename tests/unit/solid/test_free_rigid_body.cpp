@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
 
 namespace mpsfsi {
 namespace {
@@ -165,6 +168,86 @@ TEST(FreeRigidBody, HeldDegreesOfFreedomStayPut) {
   EXPECT_EQ(st.orientation, 0.0);
   EXPECT_NEAR(st.centre_m.y(), c0.y() + 0.5 * ay * t * t, 1e-12);
   EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+}
+
+// A spring-damper on a body (RigidBody::Spring): started at the anchor with v0 along the axis, it
+// oscillates at omega_d = omega_n sqrt(1 - zeta^2), omega_n = sqrt(k/M), zeta = c / (2 sqrt(k M)), its
+// amplitude falling as exp(-zeta omega_n t); the spring's energy plus the damper's work keep the
+// energy to O(h^2); the solid's step follows the spring (h <= 0.2 / omega_n).
+struct OscillatorResult {
+  Real period_s = 0, zeta = 0, balance_j = 0, damper_work_j = 0, energy_j = 0, expected_period_s = 0;
+};
+
+OscillatorResult spring_oscillator(Real zeta, Real dt) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.1, 0.1), l0);
+  auto solid = test::make_solid<2>(ps, l0);  // no gravity
+  auto v = ps[ps.velocity];
+  const Real v0 = 0.2;
+  for (Index i = 0; i < ps.size(); ++i) v[i] = Vec<2>(v0, 0.0);
+  EXPECT_GT(solid->make_rigid(kAll, {false, true}, true), 0);
+  const Real M = solid->rigid_bodies()[0].mass_properties().mass_kg;  // 10 kg/m
+  const Real wn = 2 * std::numbers::pi * 20.0, k = M * wn * wn, c = 2 * zeta * std::sqrt(k * M);
+  typename RigidBody<2>::Spring sp;
+  sp.axis = Vec<2>(1, 0);
+  sp.stiffness_n_m = k;
+  sp.damping_n_s_m = c;
+  solid->set_rigid_spring(0, sp);
+  EXPECT_NEAR(solid->stable_dt(), 0.2 / wn, 1e-12);
+  const SolidTotals<2> t0 = solid->totals();
+  const Real x0 = solid->rigid_bodies()[0].state().centre_m.x();
+  std::vector<Real> t, x;
+  OscillatorResult r;
+  r.energy_j = 0.5 * M * v0 * v0;
+  const int steps = static_cast<int>(std::lround(0.25 / dt));  // 5 periods
+  for (int n = 0; n < steps; ++n) {
+    solid->advance(dt);
+    t.push_back((n + 1) * dt);
+    x.push_back(solid->rigid_bodies()[0].state().centre_m.x() - x0);
+    const SolidTotals<2> tt = solid->totals();
+    r.balance_j = std::max(r.balance_j, std::abs(tt.mechanical_energy_j() - t0.mechanical_energy_j() - tt.joint_work_j));
+  }
+  r.damper_work_j = solid->totals().joint_work_j;
+  std::vector<Real> ups;  // upward zero crossings: the damped period
+  for (std::size_t n = 1; n < x.size(); ++n)
+    if (x[n - 1] < 0 && x[n] >= 0) ups.push_back(t[n - 1] + (0 - x[n - 1]) / (x[n] - x[n - 1]) * dt);
+  EXPECT_GE(ups.size(), 3u);
+  if (ups.size() < 3) return r;
+  r.period_s = (ups.back() - ups.front()) / static_cast<Real>(ups.size() - 1);
+  r.expected_period_s = 2 * std::numbers::pi / (wn * std::sqrt(1 - zeta * zeta));
+  Real a1 = 0, a2 = 0;  // the amplitude ratio over one period: exp(-zeta wn Td)
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    if (t[n] < ups[1] && t[n] > ups[0]) a1 = std::max(a1, x[n]);
+    if (t[n] < ups[2] && t[n] > ups[1]) a2 = std::max(a2, x[n]);
+  }
+  r.zeta = std::log(a1 / a2) / (wn * r.period_s);
+  return r;
+}
+
+TEST(FreeRigidBody, SpringDamperOscillatesAtItsNaturalFrequency) {
+  // Undamped at the spring's own step limit (omega h = 0.2): velocity Verlet's period error is
+  // -(omega h)^2 / 24 = -0.17 %, its energy error O((omega h)^2).
+  const Real wn = 2 * std::numbers::pi * 20.0;
+  const OscillatorResult free = spring_oscillator(0.0, 0.2 / wn);
+  EXPECT_NEAR(free.period_s / free.expected_period_s - 1, -0.04 / 24, 2e-4);
+  EXPECT_LT(free.balance_j, 0.015 * free.energy_j);  // (omega h)^2 / 4 = 1 % at the step ends
+  EXPECT_EQ(free.damper_work_j, 0.0);
+  // Damped (zeta = 0.05): the damping ratio from the log decrement, the energy less the damper's work.
+  Real balance[2] = {0, 0};
+  int k = 0;
+  for (const Real dt : {0.2 / wn, 0.1 / wn}) {
+    const OscillatorResult d = spring_oscillator(0.05, dt);
+    EXPECT_NEAR(d.period_s / d.expected_period_s - 1, 0.0, 5e-3) << "dt " << dt;  // the band: 1 %
+    EXPECT_NEAR(d.zeta, 0.05, 0.002) << "dt " << dt;
+    EXPECT_LT(d.balance_j, 0.015 * d.energy_j) << "dt " << dt;
+    balance[k++] = d.balance_j;
+    EXPECT_LT(d.damper_work_j, -0.5 * d.energy_j) << "dt " << dt;  // most of it damped in 5 periods
+    std::printf("[spring] dt %.3g s: period %+.4f %% of omega_d, zeta %.5f, energy balance %.2e of E0\n", dt,
+                100 * (d.period_s / d.expected_period_s - 1), d.zeta, d.balance_j / d.energy_j);
+  }
+  EXPECT_GT(std::log2(balance[0] / balance[1]), 1.8);  // the energy balance closes to O(h^2)
 }
 
 // Sub-iterations redo a step from the saved integrator state: the rigid body comes back too.
