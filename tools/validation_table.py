@@ -296,6 +296,17 @@ def spring_structure(out, rows):
                 met=fe is not None and abs(fe) <= 0.01 and ze is not None and abs(ze) <= 0.05)
 
 
+def pendulum(out, rows):
+    r = rows["pendulum"][0]
+    e = num(r["period_err"])
+    return dict(l0=r["l0_m"], particles="16 solid", steps=r["steps"], wall_s=[None],
+                error=f"period {f(num(r['period_s']), '.5f')} s, {pct(e, '+.4f')} % of 2π√(L/g)(1 + θ0²/16); body angle "
+                      f"{f(num(r['max_angle_rad']), '.1e')} rad; energy balance {f(num(r['energy_balance_over_swing']), '.1e')} "
+                      f"of the swing's energy",
+                target="period within 0.5 % of the simple pendulum's (issue 19: a tethered body swinging as a pendulum)",
+                met=e is not None and abs(e) <= 0.005)
+
+
 def solitary_wave(out, rows):
     rs = rows["solitary_wave"]
 
@@ -453,6 +464,8 @@ CASES = [
      "validate_floating_box.py", [], floating_box, "floating_box"),
     ("spring_structure", "the spring-mounted structure of seed 003, dry: a rigid 7.3 kg block on a spring-damper "
      "(76 Hz, c = 150 N s/m), 3D, 0–0.1 s", "validate_spring_structure.py", [], spring_structure, None),
+    ("pendulum", "a tethered block swinging as a pendulum, dry: a stiff tether at its centre of mass, L = 1 m, "
+     "θ0 = 0.1 rad, 2D, 0–6 s", "validate_pendulum.py", [], pendulum, None),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

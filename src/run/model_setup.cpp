@@ -55,6 +55,7 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
   };
   // Rigid bodies: with prescribed motion every particle moves with the body's velocity_m_s; a fixed
   // body has every particle clamped at its reference position; a free rigid one moves as a whole.
+  std::vector<std::ptrdiff_t> rigid_index(scene.bodies.size(), -1);  // body -> its free rigid body
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const BodySpec& body = scene.bodies[b];
     if (body.kind != BodyKind::Solid || body.motion == BodyMotion::Free) continue;
@@ -72,8 +73,9 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
         const int d = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
         if (d >= 0 && d < Dim) held[static_cast<std::size_t>(d)] = true;
       }
-      if (solid->make_rigid(whole_body, held, held_rotation) > 0 &&
-          (body.spring_stiffness_n_m > 0 || body.spring_damping_n_s_m > 0)) {
+      if (solid->make_rigid(whole_body, held, held_rotation) == 0) continue;
+      rigid_index[b] = static_cast<std::ptrdiff_t>(solid->rigid_bodies().size()) - 1;
+      if (body.spring_stiffness_n_m > 0 || body.spring_damping_n_s_m > 0) {
         typename RigidBody<Dim>::Spring spring;
         spring.axis = to_vec<Dim>(body.spring_axis).normalized();  // the parser checked |axis| > 0
         spring.stiffness_n_m = body.spring_stiffness_n_m;
@@ -93,6 +95,17 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
     const TranslationLaw law(body.motion_law, std::sqrt(g));
     const Vec<Dim> axis = to_vec<Dim>(body.motion_law.axis).normalized();  // the parser checked |axis| > 0
     solid->prescribe_velocity(whole_body, [v, axis, law](Real t) { return Vec<Dim>(v + law.velocity_m_s(t) * axis); });
+  }
+  for (const TetherSpec& ts : scene.tethers) {  // the parser checked: a free rigid body
+    const std::int32_t b = body_index(ts.body);
+    if (b < 0 || rigid_index[static_cast<std::size_t>(b)] < 0) continue;
+    typename RigidBody<Dim>::Tether t;
+    t.point_m = to_vec<Dim>(ts.point_m);
+    t.anchor_m = to_vec<Dim>(ts.anchor_m);
+    t.stiffness_n_m = ts.stiffness_n_m;
+    t.damping_n_s_m = ts.damping_n_s_m;
+    t.length_m = ts.length_m;
+    solid->add_rigid_tether(static_cast<std::size_t>(rigid_index[static_cast<std::size_t>(b)]), t);
   }
   for (std::size_t c = 0; c < scene.constraints.size(); ++c) {
     const ConstraintSpec& cs = scene.constraints[c];

@@ -282,6 +282,20 @@ struct LoadSpec {
   friend bool operator==(const LoadSpec&, const LoadSpec&) = default;
 };
 
+/// A tether: a tension-only elastic line from a point of a free rigid body to a fixed anchor
+/// (solid/rigid_body.hpp; issue 19).
+struct TetherSpec {
+  std::string body;          ///< name of a solid body with motion = "rigid"
+  Point point_m{};           ///< the attachment on the body (a reference position, t = 0)
+  Point anchor_m{};          ///< the fixed end
+  Real stiffness_n_m = 0;    ///< axial stiffness k [N/m; 2D: per metre of span]
+  Real damping_n_s_m = 0;    ///< axial damping c while taut [N s/m; 2D: per metre]
+  Real length_m = 0;         ///< unstretched length; 0: the distance at t = 0
+  int source_line = 0;
+
+  friend bool operator==(const TetherSpec&, const TetherSpec&) = default;
+};
+
 struct Scene {
   std::string file;                 ///< path of the scene file (for messages)
   std::string name;
@@ -301,6 +315,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<ConstraintSpec> constraints;
   std::vector<LoadSpec> loads;
+  std::vector<TetherSpec> tethers;
   std::vector<ProbeSpec> probes;
   OutputSpec output;
   HealthSpec health;
@@ -330,6 +345,7 @@ inline Scene without_origin(Scene s) {
   for (auto& p : s.probes) p.source_line = 0;
   for (auto& c : s.constraints) c.source_line = 0;
   for (auto& l : s.loads) l.source_line = 0;
+  for (auto& t : s.tethers) t.source_line = 0;
   return s;
 }
 

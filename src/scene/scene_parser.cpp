@@ -52,9 +52,9 @@ const MaterialSpec* find_material(const Scene& scene, const std::string& name) {
 
 namespace {
 
-constexpr std::array<std::string_view, 14> kTables = {"simulation", "domain", "time_step", "mps",        "fluid",
-                                                      "solid",      "material", "body",    "probe",      "constraint",
-                                                      "load",       "output",   "coupling", "health"};
+constexpr std::array<std::string_view, 15> kTables = {"simulation", "domain",   "time_step", "mps",    "fluid",
+                                                      "solid",      "material", "body",      "probe",  "constraint",
+                                                      "load",       "tether",   "output",    "coupling", "health"};
 
 // Axis-aligned box in `dimension` components (the rest unused).
 struct Box {
@@ -134,6 +134,7 @@ class Parser {
   std::vector<const toml::table*> probe_tables_;
   std::vector<const toml::table*> constraint_tables_;
   std::vector<const toml::table*> load_tables_;
+  std::vector<const toml::table*> tether_tables_;
 
   // ---- locations ----
   [[nodiscard]] SceneLocation locate(const toml::source_region& src, const std::string& path,
@@ -468,7 +469,7 @@ Scene Parser::build(const toml::table& root) {
       fail_at(locate(key.source(), name), name,
               "unknown " + std::string(node.is_table() ? "table" : "key") + " '" + name + "'" + suggestion(name, names));
     }
-    if (name == "body" || name == "probe" || name == "constraint" || name == "load") {
+    if (name == "body" || name == "probe" || name == "constraint" || name == "load" || name == "tether") {
       const auto* a = node.as_array();
       const bool ok = a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_table(); });
       if (!ok) fail_value(node, name, "an array of tables: write each as [[" + name + "]]");
@@ -604,6 +605,16 @@ Scene Parser::build(const toml::table& root) {
       l.source_line = static_cast<int>(t.source().begin.line);
       scene.loads.push_back(l);
       load_tables_.push_back(&t);
+    }
+  }
+  if (const auto* ts = root.get_as<toml::array>("tether")) {
+    for (std::size_t i = 0; i < ts->size(); ++i) {
+      const toml::table& t = *ts->get(i)->as_table();
+      TetherSpec th;
+      apply_table(t, schema_.tether, th, "tether." + std::to_string(i) + ".");
+      th.source_line = static_cast<int>(t.source().begin.line);
+      scene.tethers.push_back(th);
+      tether_tables_.push_back(&t);
     }
   }
 
@@ -1193,6 +1204,24 @@ void Parser::check_solid_regions(const Scene& scene) const {
     const ConstraintSpec& c = scene.constraints[i];
     check("constraint", i, *constraint_tables_[i], c.body, c.min_m, c.max_m);
   }
+  // A tether holds a free rigid body (solid/rigid_body.hpp).
+  for (std::size_t i = 0; i < scene.tethers.size(); ++i) {
+    const TetherSpec& th = scene.tethers[i];
+    const std::string path = "tether." + std::to_string(i);
+    const auto it = std::find_if(scene.bodies.begin(), scene.bodies.end(), [&](const BodySpec& b) { return b.name == th.body; });
+    if (it == scene.bodies.end() || it->kind != BodyKind::Solid || it->motion != BodyMotion::Rigid) {
+      std::vector<std::string> rigid;
+      for (const auto& b : scene.bodies)
+        if (b.kind == BodyKind::Solid && b.motion == BodyMotion::Rigid) rigid.push_back("\"" + b.name + "\"");
+      const std::string e = rigid.empty() ? "the name of a solid body with motion = \"rigid\" (the scene has none)"
+                                          : "the name of a solid body with motion = \"rigid\" (" + join(rigid, ", ") + ")";
+      const std::string why = it == scene.bodies.end()       ? "no such body"
+                              : it->kind != BodyKind::Solid ? "not a solid body"
+                                                            : "not a free rigid body";
+      fail(node_or_table(*tether_tables_[i], "body"), path + ".body",
+           path + ".body = \"" + th.body + "\": " + why + "; expected " + e, e);
+    }
+  }
   for (std::size_t i = 0; i < scene.loads.size(); ++i) {
     const LoadSpec& l = scene.loads[i];
     check("load", i, *load_tables_[i], l.body, l.min_m, l.max_m);
@@ -1286,6 +1315,10 @@ std::string resolved_scene_toml(const Scene& scene) {
   for (const auto& l : scene.loads) {
     out << "\n[[load]]\n";
     emit_keys(out, schema.load, l, dim);
+  }
+  for (const auto& t : scene.tethers) {
+    out << "\n[[tether]]\n";
+    emit_keys(out, schema.tether, t, dim);
   }
   out << "\n[output]\n";
   emit_keys(out, schema.output, scene.output, dim);

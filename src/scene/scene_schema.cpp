@@ -623,6 +623,23 @@ TableSchema<LoadSpec> load_keys() {
           }};
 }
 
+TableSchema<TetherSpec> tether_keys() {
+  using S = TetherSpec;
+  return {"tether", "A tension-only elastic line from a point of a free rigid body to a fixed anchor (docs/rigid_bodies.md).",
+          {
+              text<S>("body", &S::body, "Name of a solid body with motion = \"rigid\".").require(),
+              vector<S>("point_m", &S::point_m, "m", "The attachment on the body (a reference position, t = 0).").require(),
+              vector<S>("anchor_m", &S::anchor_m, "m", "The fixed end of the tether.").require(),
+              number<S>("stiffness_n_m", &S::stiffness_n_m, "N/m", bounds::gt(0),
+                        "Axial stiffness k (2D: per metre of span): tension k (L - L0) while stretched, none when slack.")
+                  .require(),
+              number<S>("damping_n_s_m", &S::damping_n_s_m, "N s/m", bounds::ge(0),
+                        "Axial damping c while taut (2D: per metre of span); the tension never turns into a push."),
+              number<S>("length_m", &S::length_m, "m", bounds::ge(0),
+                        "Unstretched length L0; 0: the distance from the attachment to the anchor at t = 0."),
+          }};
+}
+
 TableSchema<OutputSpec> output_keys() {
   using S = OutputSpec;
   return {"output", "What is written, and how often.",
@@ -664,7 +681,7 @@ TableSchema<HealthSpec> health_keys() {
 
 SceneSchema make_scene_schema() {
   return {simulation_keys(), domain_keys(),  time_step_keys(),  mps_keys(),  fluid_keys(), solid_keys(),
-          material_keys(),   body_keys(),    probe_keys(),      constraint_keys(), load_keys(),  output_keys(),
+          material_keys(),   body_keys(),    probe_keys(),      constraint_keys(), load_keys(),  tether_keys(), output_keys(),
           coupling_keys(),   health_keys()};
 }
 
@@ -892,6 +909,7 @@ std::string scene_schema_markdown() {
   markdown_rows(out, s.probe, "probe[].");
   markdown_rows(out, s.constraint, "constraint[].");
   markdown_rows(out, s.load, "load[].");
+  markdown_rows(out, s.tether, "tether[].");
   markdown_rows(out, s.output, "output.");
   markdown_rows(out, s.health, "health.");
   return out.str();

@@ -131,6 +131,7 @@ struct SceneSchema {
   TableSchema<ProbeSpec> probe;        ///< each [[probe]]
   TableSchema<ConstraintSpec> constraint;  ///< each [[constraint]]
   TableSchema<LoadSpec> load;          ///< each [[load]]
+  TableSchema<TetherSpec> tether;      ///< each [[tether]]
   TableSchema<OutputSpec> output;
   TableSchema<CouplingSpec> coupling;
   TableSchema<HealthSpec> health;

@@ -575,7 +575,7 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   // A rigid body's particles carry V + omega x r; the spin of each particle about its own centre
   // (m l0^2 / 6 per axis, in the body's inertia, rigid_body.hpp) is added here.
   for (const RigidBody<Dim>& body : rigid_) {
-    t.joint_energy_j += body.spring_energy_j();
+    t.joint_energy_j += body.spring_energy_j() + body.tether_energy_j();
     t.joint_work_j += body.state().damper_work_j;
     const Real own = body.mass_properties().mass_kg * l0_ * l0_ / 6;
     const auto w = body.angular_velocity();

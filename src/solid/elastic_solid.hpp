@@ -124,6 +124,13 @@ class ElasticSolid {
     if (anchor_at_centre) spring.anchor_m = rigid_.at(r).state().centre_m;
     rigid_.at(r).set_spring(spring);
   }
+  /// A tether on rigid body r (RigidBody::Tether; length_m = 0: the distance from the attachment
+  /// to the anchor now).
+  void add_rigid_tether(std::size_t r, typename RigidBody<Dim>::Tether tether) {
+    RigidBody<Dim>& body = rigid_.at(r);
+    if (!(tether.length_m > 0)) tether.length_m = (body.position_of(tether.point_m, body.rotation()) - tether.anchor_m).norm();
+    body.add_tether(tether);
+  }
   /// The particle moves by its own equations (elastic, or as part of a free rigid body), not by a
   /// constraint (clamped, prescribed): constraint field value c.
   [[nodiscard]] bool moves_freely(std::uint8_t c) const {

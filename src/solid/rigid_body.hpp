@@ -28,9 +28,12 @@
 
 #include <array>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 #include <type_traits>
 
@@ -64,6 +67,17 @@ class RigidBody {
     Real damping_n_s_m = 0;    ///< c
     VecD anchor_m = VecD::Zero();  ///< c_0: where the spring is relaxed
     [[nodiscard]] bool active() const { return stiffness_n_m > 0 || damping_n_s_m > 0; }
+  };
+  /// A tension-only elastic tether from a body point (reference position X_p) to a fixed anchor:
+  /// with d = x_p - anchor, L = |d|, n = d / L and x_p = c + R (X_p - C_0), the force on the body at
+  /// x_p is -max(0, k (L - L0) + c_d v_p . n) n while L > L0 (none when slack), its torque about c
+  /// (x_p - c) x F; the energy k (L - L0)^2 / 2 while stretched.
+  struct Tether {
+    VecD point_m = VecD::Zero();   ///< X_p, the attachment (reference position)
+    VecD anchor_m = VecD::Zero();  ///< the fixed end
+    Real stiffness_n_m = 0;        ///< k
+    Real damping_n_s_m = 0;        ///< c_d
+    Real length_m = 0;             ///< L0
   };
   struct MassProperties {
     Real mass_kg = 0;                        ///< M [kg; 2D: kg/m]
@@ -134,6 +148,37 @@ class RigidBody {
       if (translation[static_cast<std::size_t>(d)]) state_.velocity_m_s[d] = 0;
     if (rotation) state_.angular_momentum_kg_m2_s = zero_angular();
   }
+  void add_tether(const Tether& t) { tethers_.push_back(t); }
+  [[nodiscard]] const std::vector<Tether>& tethers() const { return tethers_; }
+  /// Adds the tethers' force and torque about c at the current state; their elastic energy to
+  /// *energy_j, and (x_p - c, the damping part of the force) of each taut damped tether to *dampers.
+  void tether_loads(VecD& force_n, Angular& torque_n_m, Real* energy_j = nullptr,
+                    std::vector<std::pair<VecD, VecD>>* dampers = nullptr) const {
+    if (tethers_.empty()) return;
+    const MatD R = rotation();
+    const Angular w = angular_velocity();
+    for (const Tether& t : tethers_) {
+      const VecD xp = position_of(t.point_m, R);
+      const VecD d = xp - t.anchor_m;
+      const Real L = d.norm();
+      if (!(L > t.length_m) || !(L > 0)) continue;  // slack
+      const VecD n = d / L;
+      const Real elastic = t.stiffness_n_m * (L - t.length_m);
+      const Real tension = std::max(Real(0), elastic + t.damping_n_s_m * velocity_at(xp, w).dot(n));
+      const VecD F = -tension * n;
+      force_n += F;
+      torque_n_m += cross(xp - state_.centre_m, F);
+      if (energy_j) *energy_j += 0.5 * elastic * (L - t.length_m);
+      if (dampers && t.damping_n_s_m > 0) dampers->emplace_back(xp - state_.centre_m, -(tension - elastic) * n);
+    }
+  }
+  [[nodiscard]] Real tether_energy_j() const {
+    VecD f = VecD::Zero();
+    Angular tq = zero_angular();
+    Real e = 0;
+    tether_loads(f, tq, &e);
+    return e;
+  }
   void set_spring(const Spring& sp) { spring_ = sp; }
   [[nodiscard]] const Spring& spring() const { return spring_; }
   /// The spring-damper's force on the body at the current state (zero without a spring).
@@ -151,18 +196,39 @@ class RigidBody {
   /// Verlet, stable for omega h < 2; at safety 0.2 the frequency error (omega h)^2 / 24 is 0.17 %);
   /// infinite without a spring.
   [[nodiscard]] Real spring_stable_dt(Real safety) const {
-    if (!(spring_.stiffness_n_m > 0)) return std::numeric_limits<Real>::infinity();
-    return safety / std::sqrt(spring_.stiffness_n_m / mass_.mass_kg);
+    Real w2 = spring_.stiffness_n_m / mass_.mass_kg;  // omega^2 of the stiffest joint, axial or rotational
+    for (const Tether& t : tethers_) {
+      Real r2 = (t.point_m - mass_.reference_centre_m).squaredNorm(), I = 0;
+      if constexpr (Dim == 2) {
+        I = mass_.inertia_kg_m2;
+      } else {
+        I = mass_.inertia_kg_m2.eigenvalues().real().minCoeff();
+      }
+      w2 = std::max({w2, t.stiffness_n_m / mass_.mass_kg, t.stiffness_n_m * r2 / I});
+    }
+    if (!(w2 > 0)) return std::numeric_limits<Real>::infinity();
+    return safety / std::sqrt(w2);
   }
   /// The kick with the spring-damper's force added: V += dt (F + F_spring) / M, and the damper's work
   /// in it, F_d dt (v_before + v_after) / 2 along the axis with F_d = -c v_before (the kinetic energy
   /// the damper's impulse takes, so that the energy balance closes to the integrator's O(h^2)).
-  void kick_with_spring(const VecD& force_n, const Angular& torque_n_m, Real dt) {
+  void kick_with_spring(VecD force_n, Angular torque_n_m, Real dt) {
     const Real v_before = spring_.axis.dot(state_.velocity_m_s);
+    const VecD V_before = state_.velocity_m_s;
+    const Angular w_before = angular_velocity();
+    std::vector<std::pair<VecD, VecD>> dampers;  // (x_p - c, the damping part of a tether's force)
+    tether_loads(force_n, torque_n_m, nullptr, &dampers);
     kick(force_n + spring_force(), torque_n_m, dt);
     if (spring_.damping_n_s_m > 0) {
       const Real v_after = spring_.axis.dot(state_.velocity_m_s);
       state_.damper_work_j -= spring_.damping_n_s_m * v_before * dt * 0.5 * (v_before + v_after);
+    }
+    if (!dampers.empty()) {
+      const Angular w_after = angular_velocity();
+      for (const auto& [r, fd] : dampers) {
+        const VecD vb = point_velocity(V_before, w_before, r), va = point_velocity(state_.velocity_m_s, w_after, r);
+        state_.damper_work_j += 0.5 * dt * fd.dot(vb + va);
+      }
     }
   }
   /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre), but for the held components.
@@ -209,6 +275,14 @@ class RigidBody {
       return state_.velocity_m_s + omega * VecD(-r.y(), r.x());
     } else {
       return state_.velocity_m_s + omega.cross(r);
+    }
+  }
+  /// V + omega x r.
+  static VecD point_velocity(const VecD& V, const Angular& w, const VecD& r) {
+    if constexpr (Dim == 2) {
+      return V + w * VecD(-r.y(), r.x());
+    } else {
+      return V + w.cross(r);
     }
   }
   /// Kinetic energy M |V|^2 / 2 + L . omega / 2 [J; 2D: J/m].
@@ -285,6 +359,7 @@ class RigidBody {
   std::array<bool, Dim> locked_translation_{};
   bool locked_rotation_ = false;
   Spring spring_;
+  std::vector<Tether> tethers_;
 };
 
 }  // namespace mpsfsi

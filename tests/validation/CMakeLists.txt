@@ -312,3 +312,14 @@ add_test(NAME validation.spring_structure_dry
                  --binary $<TARGET_FILE:mpsfsi_app> --out ${CMAKE_CURRENT_BINARY_DIR}/spring_structure --threads 1
                  ${mpsfsi_plot_arg})
 set_tests_properties(validation.spring_structure_dry PROPERTIES LABELS validation TIMEOUT 120)
+
+# A tethered body swinging as a pendulum, dry (examples/debris/tethered_pendulum_dry.toml;
+# tools/validate_pendulum.py; issue 19): a block on a stiff tether attached at its centre of mass,
+# 1 m below the anchor, swinging by 0.1 rad (a second). Its period within 0.5 % of the simple
+# pendulum's 2 pi sqrt(L/g) (1 + theta0^2/16): a wrong tether force, attachment or sign misses it by
+# far. Measured -0.000 % (5e-7), the body's angle 5e-13 rad, the energy balance 6e-7 of the swing's.
+add_test(NAME validation.tethered_pendulum_dry
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_pendulum.py
+                 --binary $<TARGET_FILE:mpsfsi_app> --out ${CMAKE_CURRENT_BINARY_DIR}/pendulum --threads 1
+                 ${mpsfsi_plot_arg})
+set_tests_properties(validation.tethered_pendulum_dry PROPERTIES LABELS validation TIMEOUT 120)

@@ -47,7 +47,7 @@ TEST(SceneDocs, TableHasOneRowPerKey) {
   const std::size_t keys = s.simulation.keys.size() + s.domain.keys.size() + s.time_step.keys.size() +
                            s.mps.keys.size() + s.fluid.keys.size() + s.material.keys.size() + s.body.keys.size() +
                            s.probe.keys.size() + s.output.keys.size() +
-                           s.solid.keys.size() + s.constraint.keys.size() + s.load.keys.size() +
+                           s.solid.keys.size() + s.constraint.keys.size() + s.load.keys.size() + s.tether.keys.size() +
                            s.coupling.keys.size() + s.health.keys.size();
   const std::string table = scene_schema_markdown();
   std::size_t rows = 0;

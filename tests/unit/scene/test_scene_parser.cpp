@@ -263,7 +263,10 @@ TEST(SceneParser, ResolvedTomlRoundTrips) {
                                           kSource + "/examples/clamped_plate/scene.toml",
                                           kSource + "/examples/elastic_gate/scene.toml",
                                           kSource + "/examples/waves/solitary_wave.toml",
-                                          good("moving_wall_table_2d.toml")};
+                                          good("moving_wall_table_2d.toml"),
+                                          kSource + "/examples/floating/floating_box.toml",
+                                          kSource + "/examples/debris/spring_structure_dry.toml",
+                                          kSource + "/examples/debris/tethered_pendulum_dry.toml"};
   for (const auto& f : files) {
     SCOPED_TRACE(f);
     const Scene a = parse_scene_file(f, {"simulation.end_time_s=0.123456789012345678"});
@@ -408,6 +411,7 @@ TEST(SceneSchema, QuantityKeysCarryTheirUnitInTheName) {
   check(s.solid);
   check(s.constraint);
   check(s.load);
+  check(s.tether);
 }
 
 namespace mpsfsi {

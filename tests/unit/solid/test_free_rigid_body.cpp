@@ -250,6 +250,83 @@ TEST(FreeRigidBody, SpringDamperOscillatesAtItsNaturalFrequency) {
   EXPECT_GT(std::log2(balance[0] / balance[1]), 1.8);  // the energy balance closes to O(h^2)
 }
 
+// A tether (RigidBody::Tether): the force -k (L - L0) n at the attachment, its torque (x_p - c) x F,
+// none when slack; and a body hanging from a stiff tether at its centre of mass swings as a simple
+// pendulum: T = 2 pi sqrt(L / g) (1 + theta0^2 / 16), L the stretched length; the energy balance (the
+// tether's energy in the mechanical energy) closes to O(h^2).
+TEST(FreeRigidBody, TetherPullsAtItsAttachmentAndOnlyWhenStretched) {
+  RigidBody<2>::MassProperties mp;
+  mp.mass_kg = 2.0;
+  mp.inertia_kg_m2 = 0.5;
+  RigidBody<2>::State st;
+  RigidBody<2> body(mp, st);  // centre at the origin, C_0 = 0
+  RigidBody<2>::Tether t;
+  t.point_m = Vec<2>(0.3, 0.1);
+  t.anchor_m = Vec<2>(0.3, 1.1);  // 1 m straight above the attachment
+  t.stiffness_n_m = 100.0;
+  t.length_m = 0.9;  // stretched by 0.1 m: tension 10 N upwards
+  body.add_tether(t);
+  Vec<2> F = Vec<2>::Zero();
+  Real T = 0, E = 0;
+  body.tether_loads(F, T, &E);
+  EXPECT_NEAR((F - Vec<2>(0, 10.0)).norm(), 0, 1e-12);
+  EXPECT_NEAR(T, 0.3 * 10.0, 1e-12);  // r x F = (0.3, 0.1) x (0, 10)
+  EXPECT_NEAR(E, 0.5 * 100.0 * 0.01, 1e-12);
+  RigidBody<2> slack(mp, st);
+  t.length_m = 1.2;  // longer than the distance: slack
+  slack.add_tether(t);
+  F = Vec<2>::Zero();
+  T = 0;
+  slack.tether_loads(F, T);
+  EXPECT_EQ(F, Vec<2>::Zero());
+  EXPECT_EQ(T, 0.0);
+}
+
+TEST(FreeRigidBody, BodyOnAStiffTetherSwingsAsASimplePendulum) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01, g = 9.81, L0 = 1.0;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.04, 0.04), l0);  // centre (0.02, 0.02)
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -g, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  const Real theta0 = 0.1, v0 = theta0 * std::sqrt(g * L0);  // small swing: theta0 = v0 / sqrt(g L)
+  auto v = ps[ps.velocity];
+  for (Index i = 0; i < ps.size(); ++i) v[i] = Vec<2>(v0, 0.0);
+  ASSERT_GT(solid->make_rigid(kAll), 0);
+  const Real M = solid->rigid_bodies()[0].mass_properties().mass_kg;
+  const Real k = M * 1e4 * g / L0;  // axial omega 100 x the pendulum's: stretch M g / k = 1e-4 L0
+  typename RigidBody<2>::Tether t;
+  const Vec<2> c0(0.02, 0.02);
+  t.point_m = c0;
+  t.anchor_m = c0 + Vec<2>(0, L0 + M * g / k);  // hanging at rest at its static stretch
+  t.stiffness_n_m = k;
+  t.length_m = L0;
+  solid->add_rigid_tether(0, t);
+  const SolidTotals<2> e0 = solid->totals();
+  const Real dt = 2e-3;
+  std::vector<Real> ts, xs;
+  Real balance = 0;
+  for (int n = 0; n < 3000; ++n) {  // 6 s, about 3 periods
+    solid->advance(dt);
+    ts.push_back((n + 1) * dt);
+    xs.push_back(solid->rigid_bodies()[0].state().centre_m.x() - c0.x());
+    balance = std::max(balance, std::abs(solid->totals().mechanical_energy_j() - e0.mechanical_energy_j()));
+  }
+  std::vector<Real> ups;
+  for (std::size_t n = 1; n < xs.size(); ++n)
+    if (xs[n - 1] < 0 && xs[n] >= 0) ups.push_back(ts[n - 1] + (0 - xs[n - 1]) / (xs[n] - xs[n - 1]) * dt);
+  ASSERT_GE(ups.size(), 2u);
+  const Real period = (ups.back() - ups.front()) / static_cast<Real>(ups.size() - 1);
+  const Real L = L0 + M * g / k;
+  const Real expected = 2 * std::numbers::pi * std::sqrt(L / g) * (1 + theta0 * theta0 / 16);
+  std::printf("[tether] pendulum period %.5f s against %.5f s (%+.3f %%), energy balance %.2e of M g L theta0^2 / 2\n",
+              period, expected, 100 * (period / expected - 1), balance / (0.5 * M * g * L * theta0 * theta0));
+  EXPECT_NEAR(period / expected - 1, 0.0, 2e-3);
+  EXPECT_LT(balance, 0.01 * 0.5 * M * g * L * theta0 * theta0);
+  EXPECT_NEAR(solid->rigid_bodies()[0].state().orientation, 0.0, 1e-12);  // attached at the centre: no torque
+}
+
 // Sub-iterations redo a step from the saved integrator state: the rigid body comes back too.
 TEST(FreeRigidBody, IntegratorStateRestoresTheBody) {
   const Real l0 = 0.01;
