@@ -977,6 +977,14 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
            path + ".kind = \"" + (b.kind == BodyKind::Fluid ? "fluid" : "solid") +
                "\": expected \"wall\" for shape = \"tank\" (a tank is made of wall and dummy particles)",
            "\"wall\"");
+    if (b.kind == BodyKind::Solid && b.motion == BodyMotion::Rigid && !scene.domain_periodic.empty()) {
+      const std::string e = "a domain without periodic axes (a free rigid body that crosses a periodic face is not "
+                            "supported yet: its centre is not wrapped)";
+      fail(node_or_table(t, "motion"), path + ".motion",
+           path + ".motion = \"rigid\": the domain is periodic along " + format_toml_value(KeyValue{scene.domain_periodic}) +
+               "; expected " + e,
+           e);
+    }
     for (const std::string& axis : b.rigid_locked)
       if (axis == "z" && dim == 2) {
         const std::string e = "\"x\", \"y\" or \"rotation\" in a 2D scene";

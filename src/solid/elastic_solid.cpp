@@ -315,7 +315,7 @@ Real ElasticSolid<Dim>::stable_dt(Real vmax) const {
   Real spring = std::numeric_limits<Real>::infinity();
   for (const RigidBody<Dim>& body : rigid_) spring = std::min(spring, body.spring_stable_dt(params_.time_step_safety));
   if (max_wave_speed_ <= 0 || all_constrained_) return spring;
-  if (params_.fixed_substep_dt_s > 0) return params_.fixed_substep_dt_s;  // the user's, unchecked here
+  if (params_.fixed_substep_dt_s > 0) return std::min(spring, params_.fixed_substep_dt_s);  // the user's, unchecked here
   return std::min(spring, solid_stable_dt(params_.time_step_safety, l0_, max_wave_speed_, vmax));
 }
 

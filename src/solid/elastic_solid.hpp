@@ -54,7 +54,9 @@ struct SolidStepStats {
 template <int Dim>
 struct SolidTotals {
   Vec<Dim> linear_momentum_kg_m_s = Vec<Dim>::Zero();  ///< sum m v
-  Vec<3> angular_momentum_kg_m2_s = Vec<3>::Zero();    ///< sum m x cross v about the origin (2D: z only)
+  /// sum m x cross v about the origin (2D: z only), plus the own spin (m l0^2 / 6) omega of the
+  /// particles of free rigid bodies (their inertia counts it, rigid_body.hpp)
+  Vec<3> angular_momentum_kg_m2_s = Vec<3>::Zero();
   Real spin_angular_momentum_kg_m2_s = 0;  ///< 2D: sum I_i spin_i, I_i = m l0^2 / 6 (informative, not conserved)
   Real kinetic_energy_j = 0;     ///< sum m |v|^2 / 2
   Real strain_energy_j = 0;      ///< sum V W(E)

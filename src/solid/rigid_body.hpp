@@ -18,7 +18,7 @@
 // 2D: theta += h L / I (exact for a constant L). 3D: omega_half = I_w(q_half)^-1 L with q_half the
 // orientation rotated by h/2 omega(q^n), then q^{n+1} = exp(h omega_half / 2) q^n, renormalised (an
 // explicit midpoint rule: second order; a torque-free body keeps L exactly and its energy to O(h^2),
-// tests/unit/solid/test_rigid_body.cpp). The body's state (c, V, rotation, L) and its mass
+// tests/unit/solid/test_free_rigid_body.cpp). The body's state (c, V, rotation, L) and its mass
 // properties are checkpointed, so a restart continues bit for bit.
 #pragma once
 
@@ -192,22 +192,29 @@ class RigidBody {
     const Real s = spring_.axis.dot(state_.centre_m - spring_.anchor_m);
     return 0.5 * spring_.stiffness_n_m * s * s;
   }
-  /// The largest step of the explicit spring: h <= safety / omega_n, omega_n = sqrt(k / M) (velocity
-  /// Verlet, stable for omega h < 2; at safety 0.2 the frequency error (omega h)^2 / 24 is 0.17 %);
-  /// infinite without a spring.
+  /// The largest step of the explicit spring and tethers: h <= safety / omega with the bound
+  /// omega^2 <= k_s / M + sum_t k_t (1 / M + r_t^2 / I_min) (every joint acting at once, r_t the
+  /// attachment's distance from the centre; velocity Verlet is stable for omega h < 2, and at safety
+  /// 0.2 its frequency error (omega h)^2 / 24 is 0.17 %), and h <= safety M / (c_s + sum_t c_t (1 +
+  /// M r_t^2 / I_min)) for the explicit dampers; infinite without joints.
   [[nodiscard]] Real spring_stable_dt(Real safety) const {
-    Real w2 = spring_.stiffness_n_m / mass_.mass_kg;  // omega^2 of the stiffest joint, axial or rotational
-    for (const Tether& t : tethers_) {
-      Real r2 = (t.point_m - mass_.reference_centre_m).squaredNorm(), I = 0;
-      if constexpr (Dim == 2) {
-        I = mass_.inertia_kg_m2;
-      } else {
-        I = mass_.inertia_kg_m2.eigenvalues().real().minCoeff();
-      }
-      w2 = std::max({w2, t.stiffness_n_m / mass_.mass_kg, t.stiffness_n_m * r2 / I});
+    Real I = 0;
+    if constexpr (Dim == 2) {
+      I = mass_.inertia_kg_m2;
+    } else {
+      I = mass_.inertia_kg_m2.eigenvalues().real().minCoeff();
     }
-    if (!(w2 > 0)) return std::numeric_limits<Real>::infinity();
-    return safety / std::sqrt(w2);
+    const Real M = mass_.mass_kg;
+    Real w2 = spring_.stiffness_n_m / M, c_eff = spring_.damping_n_s_m;
+    for (const Tether& t : tethers_) {
+      const Real r2 = (t.point_m - mass_.reference_centre_m).squaredNorm();
+      w2 += t.stiffness_n_m * (1 / M + r2 / I);
+      c_eff += t.damping_n_s_m * (1 + M * r2 / I);
+    }
+    Real h = std::numeric_limits<Real>::infinity();
+    if (w2 > 0) h = safety / std::sqrt(w2);
+    if (c_eff > 0) h = std::min(h, safety * M / c_eff);
+    return h;
   }
   /// The kick with the spring-damper's force added: V += dt (F + F_spring) / M, and the damper's work
   /// in it, F_d dt (v_before + v_after) / 2 along the axis with F_d = -c v_before (the kinetic energy

@@ -62,6 +62,17 @@ TEST(FreeRigidBody, FreeFlightIsTheParabolaAndSpinIsUniform) {
   EXPECT_NEAR((solid->rigid_bodies()[0].state().velocity_m_s - (V + g * t)).norm(), 0, 1e-12);
   EXPECT_NEAR(solid->rigid_bodies()[0].state().orientation, omega * t, 1e-12);
   EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+  // Every particle moves with the rigid field V + omega x r, r = x - c (2D: omega (-r_y, r_x)).
+  {
+    const auto x = ps[ps.position];
+    const auto vv = ps[ps.velocity];
+    Real worst = 0;
+    for (Index i = 0; i < ps.size(); ++i) {
+      const Vec<2> r = x[i] - c;
+      worst = std::max(worst, (vv[i] - (V + g * t + omega * Vec<2>(-r.y(), r.x()))).norm());
+    }
+    EXPECT_LT(worst, 1e-11);
+  }
   // The particles' mean is the centre; their momentum is M V (every pair term equal and opposite).
   const SolidTotals<2> tot = solid->totals();
   const Real M = solid->rigid_bodies()[0].mass_properties().mass_kg;
@@ -99,6 +110,35 @@ TEST(FreeRigidBody, ACoupleSpinsABoxUpAtTorqueOverTheContinuousInertia) {
   EXPECT_NEAR(w, f * arm / I * 1e-3, 1e-6 * f * arm / I * 1e-3);
   EXPECT_NEAR(solid->rigid_bodies()[0].state().velocity_m_s.norm(), 0, 1e-15);  // a pure couple
   EXPECT_LT(rigidity_error(ps, *solid), 1e-14);
+}
+
+// 3D: a couple about z on a box (principal axes along x, y, z) spins it at T / I_zz, I_zz the
+// continuous box's M (a^2 + b^2) / 12, about z only.
+TEST(FreeRigidBody, ACoupleSpinsA3DBoxAboutItsAxis) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01, a = 0.06, b = 0.04, h = 0.02;
+  ParticleSystem<3> ps;
+  test::add_solid_box<3>(ps, Vec<3>::Zero(), Vec<3>(a, b, h), l0);
+  auto solid = test::make_solid<3>(ps, l0);
+  ASSERT_GT(solid->make_rigid(kAll), 0);
+  const Real M = 1000.0 * a * b * h;
+  EXPECT_NEAR(solid->rigid_bodies()[0].mass_properties().inertia_kg_m2(2, 2), M * (a * a + b * b) / 12, 1e-12 * M * a * a);
+  auto fe = ps[solid->external_force_field()];
+  const auto x = ps[ps.position];
+  const Vec<3> c(a / 2, b / 2, h / 2);
+  Real T = 0;  // +f y on the particles with x > c_x, -f y on the others: a couple about z
+  const Real f = 1e-3;
+  for (Index i = 0; i < ps.size(); ++i) {
+    fe[i] = Vec<3>(0, x[i].x() > c.x() ? f : -f, 0);
+    T += (x[i].x() - c.x()) * fe[i].y();
+  }
+  const Real dt = 1e-4;
+  for (int k = 0; k < 10; ++k) solid->advance(dt);
+  const Vec<3> w = solid->rigid_bodies()[0].angular_velocity();
+  const Real Izz = M * (a * a + b * b) / 12;
+  EXPECT_NEAR(w.z(), T / Izz * 1e-3, 1e-5 * T / Izz * 1e-3);
+  EXPECT_LT(std::hypot(w.x(), w.y()), 1e-9 * std::abs(w.z()));
+  EXPECT_LT(solid->rigid_bodies()[0].state().velocity_m_s.norm(), 1e-15);
 }
 
 // Torque-free 3D box with sides 3:2:1, spun about the axis of the largest inertia plus a small
@@ -327,7 +367,52 @@ TEST(FreeRigidBody, BodyOnAStiffTetherSwingsAsASimplePendulum) {
   EXPECT_NEAR(solid->rigid_bodies()[0].state().orientation, 0.0, 1e-12);  // attached at the centre: no torque
 }
 
-// Sub-iterations redo a step from the saved integrator state: the rigid body comes back too.
+// An off-centre damped tether under gravity: the body swings and spins (the tether's torque), the
+// damper takes energy, and E(t) - E(0) - W_damper stays at the integrator's O(h^2).
+Real tethered_balance(Real dt, Real& damper_work, Real& max_angle) {
+  test::SolidThreads one(1);
+  const Real l0 = 0.01;
+  ParticleSystem<2> ps;
+  test::add_solid_box<2>(ps, Vec<2>(0, 0), Vec<2>(0.06, 0.02), l0);
+  SolidParams params;
+  params.gravity_m_s2 = {0.0, -9.81, 0.0};
+  auto solid = test::make_solid<2>(ps, l0, params);
+  auto v = ps[ps.velocity];
+  for (Index i = 0; i < ps.size(); ++i) v[i] = Vec<2>(0.5, 0.0);
+  solid->make_rigid(kAll);
+  typename RigidBody<2>::Tether t;
+  t.point_m = Vec<2>(0.055, 0.015);  // near a corner
+  t.anchor_m = Vec<2>(0.055, 0.6);
+  t.stiffness_n_m = 2000.0;
+  t.damping_n_s_m = 2.0;
+  solid->add_rigid_tether(0, t);  // length: the distance now (slack until the body falls)
+  const SolidTotals<2> e0 = solid->totals();
+  Real balance = 0;
+  max_angle = 0;
+  const int n = static_cast<int>(std::lround(0.5 / dt));
+  for (int k = 0; k < n; ++k) {
+    solid->advance(dt);
+    const SolidTotals<2> e = solid->totals();
+    balance = std::max(balance, std::abs(e.mechanical_energy_j() - e0.mechanical_energy_j() - e.joint_work_j));
+    max_angle = std::max(max_angle, std::abs(solid->rigid_bodies()[0].state().orientation));
+  }
+  damper_work = solid->totals().joint_work_j;
+  return balance;
+}
+
+TEST(FreeRigidBody, OffCentreDampedTetherKeepsTheEnergyBalance) {
+  Real w1 = 0, w2 = 0, a1 = 0, a2 = 0;
+  const Real b1 = tethered_balance(1e-3, w1, a1), b2 = tethered_balance(5e-4, w2, a2);
+  EXPECT_LT(w1, 0.0);                    // the damper took energy
+  EXPECT_GT(a1, 0.05);                   // the off-centre pull turned the body
+  EXPECT_LT(b1, 0.02 * std::abs(w1));    // the balance closes far below what the damper took
+  EXPECT_GT(std::log2(b1 / b2), 1.5) << "balances " << b1 << " and " << b2;
+  std::printf("[tether] damped off-centre: damper work %.4g J/m, largest angle %.3f rad, balance %.2e / %.2e J/m\n", w1,
+              a1, b1, b2);
+}
+
+// Sub-iterations redo a step from the saved integrator state: the rigid body comes back too (its
+// centre, angle, angular momentum and its damper's work).
 TEST(FreeRigidBody, IntegratorStateRestoresTheBody) {
   const Real l0 = 0.01;
   ParticleSystem<2> ps;
@@ -335,17 +420,33 @@ TEST(FreeRigidBody, IntegratorStateRestoresTheBody) {
   SolidParams params;
   params.gravity_m_s2 = {0.0, -9.81, 0.0};
   auto solid = test::make_solid<2>(ps, l0, params);
+  auto v0 = ps[ps.velocity];
+  const Vec<2> c0(0.02, 0.02);
+  for (Index i = 0; i < ps.size(); ++i) v0[i] = Vec<2>(0.3, 0.0) + 2.0 * Vec<2>(-(ps[ps.position][i] - c0).y(), (ps[ps.position][i] - c0).x());
   solid->make_rigid(kAll);
+  typename RigidBody<2>::Tether t;  // off the centre, damped: a torque and damper work
+  t.point_m = Vec<2>(0.035, 0.035);
+  t.anchor_m = Vec<2>(0.035, 0.5);
+  t.stiffness_n_m = 200.0;
+  t.damping_n_s_m = 0.5;
+  t.length_m = 0.4;
+  solid->add_rigid_tether(0, t);
   const auto saved = solid->integrator_state();
   const auto x_saved = std::vector<Vec<2>>(ps[ps.position].begin(), ps[ps.position].end());
   const auto v_saved = std::vector<Vec<2>>(ps[ps.velocity].begin(), ps[ps.velocity].end());
   solid->advance(1e-3);
   const Vec<2> c1 = solid->rigid_bodies()[0].state().centre_m;
+  const auto s1 = solid->rigid_bodies()[0].state();
   std::copy(x_saved.begin(), x_saved.end(), ps[ps.position].begin());
   std::copy(v_saved.begin(), v_saved.end(), ps[ps.velocity].begin());
   solid->restore_integrator_state(saved);
   solid->advance(1e-3);
   EXPECT_EQ(solid->rigid_bodies()[0].state().centre_m, c1);  // bit for bit
+  EXPECT_EQ(solid->rigid_bodies()[0].state().orientation, s1.orientation);
+  EXPECT_EQ(solid->rigid_bodies()[0].state().angular_momentum_kg_m2_s, s1.angular_momentum_kg_m2_s);
+  EXPECT_EQ(solid->rigid_bodies()[0].state().damper_work_j, s1.damper_work_j);
+  EXPECT_NE(s1.damper_work_j, 0.0);
+  EXPECT_NE(s1.orientation, 0.0);
 }
 
 }  // namespace
