@@ -22,8 +22,8 @@ fitted with a damped oscillation y_eq + A exp(-lambda t) cos(omega t + phi) (lea
            shared/design/benchmarks-2.md C1): 0.829-0.936 s; the C33 it implies, and the damping
            ratio lambda / sqrt(lambda^2 + omega^2) (radiation).
 The check, at the finest l0: the draft within Archimedes + [l0/2, l0] widened by --tolerance (1 %) of
-Archimedes' draft (a density 5 % off misses it at 10 mm), the mean force within --tolerance of M g,
-and (unless --no-period-band) the period in the band. The extrapolation of the draft from three l0
+Archimedes' draft (a density 5 % off misses it at 10 mm) and (unless --no-period-band) the period in
+the band. The mean force is reported (the body's own integration ties it to M dV/dt: not a check). The extrapolation of the draft from three l0
 (mpsfsi_tools.richardson_three) is reported.
 Prints a CSV block (case floating_box), writes floating_box.png into --out. Exit 0 when the check
 holds, 1 otherwise.
@@ -142,6 +142,9 @@ def main():
               f"{100 * (ext / ref - 1):+.2f} %")
     else:
         print("extrapolated draft: n/a (fewer than three l0, or no monotone convergence)")
+    if len(rs) >= 2:  # the boundary's offset is first order in l0 by construction
+        ext1 = mt.richardson(rs[-2]["draft"], rs[-1]["draft"], h[-2] / h[-1], 1.0)
+        print(f"two finest, order 1 assumed: {ext1:.5f} m, {100 * (ext1 / ref - 1):+.2f} %")
     fin = rs[-1]
     lo, hi = ref + 0.5 * fin["l0"] - args.tolerance * ref, ref + fin["l0"] + args.tolerance * ref
     ok_draft = lo <= fin["draft"] <= hi
@@ -149,13 +152,13 @@ def main():
     in_band = band[0] <= fin["period"] <= band[1]
     print(f"draft at l0 = {1e3 * fin['l0']:g} mm: {fin['draft']:.5f} m in Archimedes + [l0/2, l0] +- {100 * args.tolerance:g} % = "
           f"[{lo:.5f}, {hi:.5f}] m " + ("PASS" if ok_draft else "FAIL"))
-    print(f"mean fluid force / M g - 1 at l0 = {1e3 * fin['l0']:g} mm: {100 * fin['force_err']:+.2f} % (band {100 * args.tolerance:g} %) "
-          + ("PASS" if ok_force else "FAIL"))
+    print(f"mean fluid force / M g - 1 at l0 = {1e3 * fin['l0']:g} mm: {100 * fin['force_err']:+.2f} % (reported: "
+          f"{'within' if ok_force else 'outside'} {100 * args.tolerance:g} %; the mean includes M (v(t1) - v(t0)) / (t1 - t0))")
     print("heave period [s]: " + " / ".join(f"{r['period']:.4f}" for r in rs) + f" (band {band[0]:.3f}-{band[1]:.3f} s) "
           + ("PASS" if in_band else ("FAIL" if not args.no_period_band else "not checked")) + "; C33: "
           + " / ".join(f"{r['C']:.3f}" for r in rs) + "; damping ratio: " + " / ".join(f"{r['zeta']:.3f}" for r in rs)
           + "; fit RMS [mm]: " + " / ".join(f"{1e3 * r['fit_rms']:.2f}" for r in rs))
-    ok = ok_draft and ok_force and (in_band or args.no_period_band)
+    ok = ok_draft and (in_band or args.no_period_band)  # the force is reported: the body's own integration ties it to M dV/dt
 
     if not args.no_plot:
         import matplotlib

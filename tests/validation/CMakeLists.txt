@@ -290,15 +290,15 @@ set_tests_properties(validation.periodic_slab_oscillating_plate PROPERTIES LABEL
 # A rigid box released in still water, free in heave (examples/floating/floating_box.toml;
 # tools/validate_floating_box.py; issue 19): the box of Ren et al. 2015 (0.3 x 0.2 m, 500 kg/m3) in
 # water 0.4 m deep, released 20 % above its draft, at l0 = 10 mm over 1.8 s (18 000 particles, about
-# 2.5 min on one thread). Archimedes' draft (rho_b / rho_w) H = 0.10 m plus the boundary's hydrostatic
-# offset (between l0/2 and l0: the free surface's and the body's first rows) within 1 %, and the mean
-# fluid force within 1 % of the weight: a density 5 % off, a wrong force sum or sign misses by far.
-# Measured: draft 0.1076 m (offset 0.76 l0), force +0.38 %. The heave period (0.958 s at 10 mm, 0.914 s
-# at 5 mm against 0.829-0.936 s for C33 = 0.6-1.0) is reported, not checked here.
+# 3-4 min on one thread: the coupling converged to 1e-4, about 3 passes per step). Archimedes' draft
+# (rho_b / rho_w) H = 0.10 m plus the boundary's hydrostatic offset (between l0/2 and l0: the free
+# surface's and the body's first rows) within 1 %: a density 5 % off, a wrong force sum or sign misses
+# by far; and the heave period in 0.829-0.936 s (C33 = 0.6-1.0, Vugts 1968). Measured: draft 0.1093 m
+# (offset 0.93 l0), period 0.915 s.
 add_test(NAME validation.floating_box_coarse
          COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_floating_box.py
                  --binary $<TARGET_FILE:mpsfsi_app>
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_box --l0 0.01 --end-time 1.8 --no-period-band --threads 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_box --l0 0.01 --end-time 1.8 --threads 1
                  ${mpsfsi_plot_arg})
 set_tests_properties(validation.floating_box_coarse PROPERTIES LABELS validation TIMEOUT 900)
 
