@@ -214,8 +214,7 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
   const auto x = ps_[ps_.position];
   const auto fe = ps_[external_force_];
   const auto con = ps_[constraint_];
-  VecD g;
-  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  const VecD g = gravity();
   constexpr int NA = Dim == 2 ? 1 : 3;
   using Acc = Eigen::Matrix<Real, Dim + NA, 1>;
   for (std::size_t q = 0; q < constraint_sets_.size(); ++q) {
@@ -386,8 +385,7 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
   const auto fe = ps_[external_force_];
   const auto fl = ps_[load_force_];
   const auto con = ps_[constraint_];
-  VecD g;
-  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  const VecD g = gravity();
   const Real c = params_.damping_1_s;
   auto ramp = [&](Real t) { return !have_load_ ? 0.0 : load_ramp_s_ > 0 ? std::min(1.0, t / load_ramp_s_) : 1.0; };
   std::vector<VecD> v_half(constraint_sets_.size() + 1, VecD::Zero()), v_end(constraint_sets_.size() + 1, VecD::Zero());
@@ -537,8 +535,7 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   const auto x = ps_[ps_.position];
   const auto v = ps_[ps_.velocity];
   const Real V = ref_.volume_m3;
-  VecD g;
-  for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+  const VecD g = gravity();
   // (momentum d, angular 3, kinetic, strain, hourglass, gravity) in one reduction
   using Acc = Eigen::Matrix<Real, Dim + 7, 1>;
   const Acc acc = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {

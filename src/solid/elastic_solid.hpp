@@ -219,6 +219,12 @@ class ElasticSolid {
   /// Rigid bodies: F = sum (f_ext + m g) and T = sum (x - c) x (f_ext + m g) over each body's particles
   /// at the current positions, then the kick of dt (rigid_body.hpp).
   void kick_rigid_bodies(Real dt);
+  /// params_.gravity_m_s2 as a vector of the dimension.
+  [[nodiscard]] VecD gravity() const {
+    VecD g;
+    for (int d = 0; d < Dim; ++d) g[d] = params_.gravity_m_s2[static_cast<std::size_t>(d)];
+    return g;
+  }
   /// Rigid bodies: the particles at x = c + R (X - C_0), v = V + omega x (x - c); the external work
   /// f_ext . dx of the move when `count_work`.
   void place_rigid_particles(bool count_work);

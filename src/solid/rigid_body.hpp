@@ -149,7 +149,6 @@ class RigidBody {
     if (rotation) state_.angular_momentum_kg_m2_s = zero_angular();
   }
   void add_tether(const Tether& t) { tethers_.push_back(t); }
-  [[nodiscard]] const std::vector<Tether>& tethers() const { return tethers_; }
   /// Adds the tethers' force and torque about c at the current state; their elastic energy to
   /// *energy_j, and (x_p - c, the damping part of the force) of each taut damped tether to *dampers.
   void tether_loads(VecD& force_n, Angular& torque_n_m, Real* energy_j = nullptr,
@@ -180,7 +179,6 @@ class RigidBody {
     return e;
   }
   void set_spring(const Spring& sp) { spring_ = sp; }
-  [[nodiscard]] const Spring& spring() const { return spring_; }
   /// The spring-damper's force on the body at the current state (zero without a spring).
   [[nodiscard]] VecD spring_force() const {
     if (!spring_.active()) return VecD::Zero();
@@ -277,12 +275,7 @@ class RigidBody {
   }
   /// v = V + omega x (x - c) at the current position x.
   [[nodiscard]] VecD velocity_at(const VecD& x, const Angular& omega) const {
-    const VecD r = x - state_.centre_m;
-    if constexpr (Dim == 2) {
-      return state_.velocity_m_s + omega * VecD(-r.y(), r.x());
-    } else {
-      return state_.velocity_m_s + omega.cross(r);
-    }
+    return point_velocity(state_.velocity_m_s, omega, x - state_.centre_m);
   }
   /// V + omega x r.
   static VecD point_velocity(const VecD& V, const Angular& w, const VecD& r) {

@@ -20,6 +20,14 @@ namespace {
 
 const auto kAll = [](const auto&, std::int32_t) { return true; };
 
+// Times of the upward zero crossings of x(t) (linear between samples).
+std::vector<Real> upward_crossings(const std::vector<Real>& t, const std::vector<Real>& x) {
+  std::vector<Real> ups;
+  for (std::size_t n = 1; n < x.size(); ++n)
+    if (x[n - 1] < 0 && x[n] >= 0) ups.push_back(t[n - 1] + (0 - x[n - 1]) / (x[n] - x[n - 1]) * (t[n] - t[n - 1]));
+  return ups;
+}
+
 // Max over particle pairs (i, 0), (i, i+1) of | |x_i - x_j| - |X_i - X_j| |: 0 for a rigid motion.
 template <int Dim>
 Real rigidity_error(const ParticleSystem<Dim>& ps, const ElasticSolid<Dim>& solid) {
@@ -250,9 +258,7 @@ OscillatorResult spring_oscillator(Real zeta, Real dt) {
     r.balance_j = std::max(r.balance_j, std::abs(tt.mechanical_energy_j() - t0.mechanical_energy_j() - tt.joint_work_j));
   }
   r.damper_work_j = solid->totals().joint_work_j;
-  std::vector<Real> ups;  // upward zero crossings: the damped period
-  for (std::size_t n = 1; n < x.size(); ++n)
-    if (x[n - 1] < 0 && x[n] >= 0) ups.push_back(t[n - 1] + (0 - x[n - 1]) / (x[n] - x[n - 1]) * dt);
+  const std::vector<Real> ups = upward_crossings(t, x);  // the damped period
   EXPECT_GE(ups.size(), 3u);
   if (ups.size() < 3) return r;
   r.period_s = (ups.back() - ups.front()) / static_cast<Real>(ups.size() - 1);
@@ -353,9 +359,7 @@ TEST(FreeRigidBody, BodyOnAStiffTetherSwingsAsASimplePendulum) {
     xs.push_back(solid->rigid_bodies()[0].state().centre_m.x() - c0.x());
     balance = std::max(balance, std::abs(solid->totals().mechanical_energy_j() - e0.mechanical_energy_j()));
   }
-  std::vector<Real> ups;
-  for (std::size_t n = 1; n < xs.size(); ++n)
-    if (xs[n - 1] < 0 && xs[n] >= 0) ups.push_back(ts[n - 1] + (0 - xs[n - 1]) / (xs[n] - xs[n - 1]) * dt);
+  const std::vector<Real> ups = upward_crossings(ts, xs);
   ASSERT_GE(ups.size(), 2u);
   const Real period = (ups.back() - ups.front()) / static_cast<Real>(ups.size() - 1);
   const Real L = L0 + M * g / k;
