@@ -115,6 +115,22 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
                                                              : solid->prescribe_velocity(select, [v](Real) { return v; });
     if (n == 0) throw none_selected("constraint." + std::to_string(c), cs.source_line);
   }
+  if (scene.contact.enabled) {  // contact between the bodies with contact = true (solid/particle_contact.hpp)
+    std::vector<std::optional<ContactMaterial>> contact_material(scene.bodies.size());
+    std::vector<bool> takes_part(scene.bodies.size(), false);
+    auto constants = [&](const std::string& name) -> std::optional<ContactMaterial> {
+      for (const MaterialSpec& m : scene.materials)
+        if (m.name == name) return ContactMaterial{youngs_modulus_pa(m.material), poisson_ratio(m.material)};
+      return std::nullopt;
+    };
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+      const BodySpec& body = scene.bodies[b];
+      if (!body.contact) continue;
+      takes_part[b] = true;
+      contact_material[b] = constants(body.kind == BodyKind::Wall ? scene.contact.wall_material : body.material);
+    }
+    solid->enable_contact(scene.contact.params, contact_material, takes_part);
+  }
   for (std::size_t l = 0; l < scene.loads.size(); ++l) {
     const LoadSpec& ls = scene.loads[l];
     if (solid->add_load(region(body_index(ls.body), ls.min_m, ls.max_m), to_vec<Dim>(ls.force_n), ls.ramp_time_s) == 0)

@@ -37,8 +37,10 @@ void exchange_totals(HistoryArchive<Dim>& a, const std::string& p, SolidTotals<D
   a.scalar(p + "external_work_j", t.external_work_j);
   a.scalar(p + "constraint_work_j", t.constraint_work_j);
   a.scalar(p + "load_work_j", t.load_work_j);
-  // The rigid bodies' springs (since issue 19): a checkpoint written before has none.
-  for (auto [key, value] : {std::pair{"joint_energy_j", &t.joint_energy_j}, std::pair{"joint_work_j", &t.joint_work_j}}) {
+  // The rigid bodies' springs and the contact (since issue 19): a checkpoint written before has none.
+  for (auto [key, value] : {std::pair{"joint_energy_j", &t.joint_energy_j}, std::pair{"joint_work_j", &t.joint_work_j},
+                            std::pair{"contact_energy_j", &t.contact_energy_j},
+                            std::pair{"contact_work_j", &t.contact_work_j}}) {
     if (a.loading())
       *value = a.scalar_or(p + key, 0.0);
     else
@@ -149,8 +151,16 @@ void SolidRunModel<Dim>::after_step(const SolidStepStats& st, StepContext<Dim>& 
   last_totals_ = t;
   const Real e = t.mechanical_energy_j();
   energy_.add(e);
+  // the contact's loss: its work on the solid plus the change of its elastic energy (<= 0)
+  const Real contact_loss = t.contact_work_j - initial_totals_.contact_work_j + t.contact_energy_j -
+                            initial_totals_.contact_energy_j;
   balance_error_ = std::max(balance_error_, std::abs(e - initial_totals_.mechanical_energy_j() - t.external_work_j -
-                                                     t.constraint_work_j - (t.joint_work_j - initial_totals_.joint_work_j)));
+                                                     t.constraint_work_j - (t.joint_work_j - initial_totals_.joint_work_j) -
+                                                     contact_loss));
+  if (solid_->contact()) {
+    stats.record("contact_pairs", static_cast<Real>(st.contact_pairs));
+    stats.record("contact_max_overlap_m", st.contact_max_overlap_m);
+  }
   if (!has_fluid_) {
     char line[160];
     std::snprintf(line, sizeof line, "solid %d x %.2e s  |v|max %.3g m/s  E %.4g J", st.substeps, st.substep_dt_s,
@@ -180,6 +190,7 @@ void SolidRunModel<Dim>::exchange_history(HistoryArchive<Dim>& a) {
   a.integer("run_solid_substeps", substeps_);
   a.particles(work_field_, ps_.range(Kind::Solid), is.work_j);
   exchange_rigid_bodies(a, is);
+  if (solid_->contact()) exchange_contact(a, is);
   if (a.baselines()) {  // the budget of summary.json since t = 0, through restarts
     const std::string p = std::string(HistoryArchive<Dim>::kBaselinePrefix) + "solid.";
     exchange_totals(a, p + "initial.", initial_totals_);
@@ -226,6 +237,41 @@ void SolidRunModel<Dim>::exchange_rigid_bodies(HistoryArchive<Dim>& a, typename 
 }
 
 template <int Dim>
+void SolidRunModel<Dim>::exchange_contact(HistoryArchive<Dim>& a, typename ElasticSolid<Dim>::IntegratorState& is) {
+  // The contact's work and the tangential displacement of each touching pair, as text: one line
+  // "id_a id_b xi_0 .. xi_d" per pair, the numbers in hexadecimal floating point (exact).
+  a.scalar("solid_contact_work_j", is.contact_work_j);
+  std::string text;
+  if (!a.loading()) {
+    std::ostringstream out;
+    out << std::hexfloat;
+    for (const auto& h : is.contact) {
+      out << h.id_a << ' ' << h.id_b;
+      for (int d = 0; d < Dim; ++d) out << ' ' << h.xi[d];
+      out << '\n';
+    }
+    text = out.str();
+  }
+  a.text("solid_contact_history", text);
+  if (!a.loading()) return;
+  is.contact.clear();
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    typename ParticleContact<Dim>::History h;
+    l >> h.id_a >> h.id_b;
+    for (int d = 0; d < Dim; ++d) {
+      std::string v;
+      l >> v;
+      h.xi[d] = std::strtod(v.c_str(), nullptr);  // reads hexadecimal floating point exactly
+    }
+    if (!l) throw std::runtime_error("checkpoint: bad contact history line \"" + line + "\"");
+    is.contact.push_back(h);
+  }
+}
+
+template <int Dim>
 void SolidRunModel<Dim>::start_budget() {
   initial_totals_ = solid_->totals();  // the energy budget of summary.json starts (or restarts) here
   last_totals_ = initial_totals_;
@@ -247,6 +293,7 @@ std::optional<std::pair<std::string, JsonValue>> SolidRunModel<Dim>::summary(con
     o.set("hourglass", e.hourglass_energy_j);
     o.set("gravity", e.gravity_energy_j);
     if (e.joint_energy_j != 0) o.set("spring", e.joint_energy_j);
+    if (e.contact_energy_j != 0) o.set("contact", e.contact_energy_j);
     o.set("total", e.mechanical_energy_j());
     return o;
   };
@@ -268,6 +315,16 @@ std::optional<std::pair<std::string, JsonValue>> SolidRunModel<Dim>::summary(con
   s.set("external_work_J", t.external_work_j);
   s.set("constraint_work_J", t.constraint_work_j);
   if (t.joint_work_j != 0) s.set("damper_work_J", t.joint_work_j);
+  if (const ParticleContact<Dim>* c = solid_->contact()) {
+    // the contact's work on the solid since t = 0, and what it dissipated (damping and slip)
+    JsonValue o = JsonValue::object();
+    o.set("work_J", t.contact_work_j - initial_totals_.contact_work_j);
+    o.set("dissipated_J", -(t.contact_work_j - initial_totals_.contact_work_j + t.contact_energy_j -
+                            initial_totals_.contact_energy_j));
+    o.set("touching_pairs_final", static_cast<std::int64_t>(solid_->contact_totals().touching_pairs));
+    o.set("pair_list_builds", c->pair_list_builds());
+    s.set("contact", std::move(o));
+  }
   s.set("mechanical_energy_J", energy_.json());
   // max over steps of |E(t) - E(0) - W_ext(t) - W_c(t)|, W_c the work of the prescribed-velocity
   // constraints: integrator error (+ damping losses when damped)

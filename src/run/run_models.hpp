@@ -63,6 +63,7 @@ class SolidRunModel final : public RunModel<Dim> {
 
  private:
   void exchange_rigid_bodies(HistoryArchive<Dim>& a, typename ElasticSolid<Dim>::IntegratorState& is);
+  void exchange_contact(HistoryArchive<Dim>& a, typename ElasticSolid<Dim>::IntegratorState& is);
   ParticleSystem<Dim>& ps_;
   std::unique_ptr<ElasticSolid<Dim>> solid_;
   bool has_fluid_;

@@ -9,6 +9,7 @@
 #include "core/weight.hpp"
 #include "fluid/fluid_params.hpp"
 #include "interface/coupling_params.hpp"
+#include "solid/contact_law.hpp"
 #include "solid/solid_material.hpp"
 #include "solid/solid_params.hpp"
 
@@ -109,6 +110,9 @@ struct BodySpec {
   Point spring_axis{};
   Real spring_stiffness_n_m = 0;
   Real spring_damping_n_s_m = 0;
+  /// Solid or wall body: takes part in contact with the other bodies that do ([contact]; solid/
+  /// particle_contact.hpp)
+  bool contact = false;
   std::string panels = "both";  ///< wedge: "right" keeps only the half x > keel_x of a symmetric scene
   /// Initial velocity field added to velocity_m_s: "uniform" (nothing added) or "cantilever_mode1"
   /// (solid only: first bending mode of a cantilever clamped at x = mode_clamp_x_m, transverse along
@@ -296,6 +300,15 @@ struct TetherSpec {
   friend bool operator==(const TetherSpec&, const TetherSpec&) = default;
 };
 
+/// Contact between bodies ([contact]; solid/particle_contact.hpp, docs/rigid_bodies.md): the pair
+/// properties, and the material of the wall bodies (E, nu; a solid body brings its own).
+struct ContactSpec {
+  bool enabled = false;  ///< some body has contact = true
+  ContactParams params;
+  std::string wall_material = "mild_steel";  ///< a preset or the NAME of a [material.NAME] table
+  friend bool operator==(const ContactSpec&, const ContactSpec&) = default;
+};
+
 struct Scene {
   std::string file;                 ///< path of the scene file (for messages)
   std::string name;
@@ -311,6 +324,7 @@ struct Scene {
   std::optional<FluidSpec> fluid;
   SolidSpec solid;
   CouplingSpec coupling;
+  ContactSpec contact;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::vector<ConstraintSpec> constraints;

@@ -52,9 +52,10 @@ const MaterialSpec* find_material(const Scene& scene, const std::string& name) {
 
 namespace {
 
-constexpr std::array<std::string_view, 15> kTables = {"simulation", "domain",   "time_step", "mps",    "fluid",
-                                                      "solid",      "material", "body",      "probe",  "constraint",
-                                                      "load",       "tether",   "output",    "coupling", "health"};
+constexpr std::array<std::string_view, 16> kTables = {"simulation", "domain",   "time_step", "mps",      "fluid",
+                                                      "solid",      "material", "body",      "probe",    "constraint",
+                                                      "load",       "tether",   "output",    "coupling", "contact",
+                                                      "health"};
 
 // Axis-aligned box in `dimension` components (the rest unused).
 struct Box {
@@ -618,6 +619,31 @@ Scene Parser::build(const toml::table& root) {
     }
   }
 
+  // Contact between the bodies with contact = true ([contact] sets the pair properties).
+  const toml::table* contact_table = root.get_as<toml::table>("contact");
+  if (contact_table) apply_table(*contact_table, schema_.contact, scene.contact, "contact.");
+  scene.contact.enabled = std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const BodySpec& b) { return b.contact; });
+  if (contact_table || scene.contact.enabled) {
+    std::size_t parts = 0, moving = 0;
+    for (const BodySpec& b : scene.bodies) {
+      if (!b.contact) continue;
+      ++parts;
+      if (b.kind == BodyKind::Solid && (b.motion == BodyMotion::Free || b.motion == BodyMotion::Rigid)) ++moving;
+    }
+    if (parts < 2 || moving == 0) {
+      const std::string e = "contact = true on at least two bodies, one of them a free rigid or elastic solid body";
+      const std::string why = parts == 0 ? "no body has contact = true"
+                              : parts == 1 ? "only one body has contact = true"
+                                           : "every body with contact = true is a wall, fixed or prescribed";
+      if (contact_table)
+        fail_at(locate(contact_table->source(), "contact", "contact"), "contact", "[contact]: " + why + "; expected " + e, e);
+      for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+        if (scene.bodies[i].contact)
+          fail(node_or_table(*body_tables_[i], "contact"), "body." + std::to_string(i) + ".contact",
+               "body." + std::to_string(i) + ".contact: " + why + "; expected " + e, e);
+    }
+  }
+
   // Solid bodies take their material from a [material.NAME] table or a preset.
   const auto presets = material_presets();
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -637,6 +663,28 @@ Scene Parser::build(const toml::table& root) {
     if (hint.find("did you mean") == std::string::npos) hint.clear();
     fail(node_or_table(*body_tables_[i], "material"), path,
          path + " = \"" + b.material + "\": unknown material" + hint + "; expected " + expected, expected);
+  }
+  // The wall bodies' contact material: a [material.NAME] table or a preset.
+  if (scene.contact.enabled && std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const BodySpec& b) {
+        return b.contact && b.kind == BodyKind::Wall;
+      }) && !find_material(scene, scene.contact.wall_material)) {
+    const auto preset = std::find_if(presets.begin(), presets.end(),
+                                     [&](const auto& m) { return m.name == scene.contact.wall_material; });
+    if (preset != presets.end()) {
+      scene.materials.push_back(*preset);
+    } else {
+      std::vector<std::string> names;
+      for (const auto& m : presets) names.push_back(m.name);
+      for (const auto& m : scene.materials)  // the [material.NAME] tables (presets in use are listed above)
+        if (std::find(names.begin(), names.end(), m.name) == names.end()) names.push_back(m.name);
+      const std::string expected = "a preset (" + join(names, ", ") + ") or the NAME of a [material.NAME] table";
+      std::size_t wall = 0;
+      while (!(scene.bodies[wall].contact && scene.bodies[wall].kind == BodyKind::Wall)) ++wall;
+      fail(contact_table ? node_or_table(*contact_table, "wall_material") : node_or_table(*body_tables_[wall], "contact"),
+           "contact.wall_material",
+           "contact.wall_material = \"" + scene.contact.wall_material + "\": unknown material; expected " + expected,
+           expected);
+    }
   }
   std::sort(scene.materials.begin(), scene.materials.end(),
             [](const MaterialSpec& a, const MaterialSpec& b) { return a.name < b.name; });
@@ -1303,6 +1351,10 @@ std::string resolved_scene_toml(const Scene& scene) {
       !(scene.coupling == CouplingSpec{})) {
     out << "\n[coupling]\n";
     emit_keys(out, schema.coupling, scene.coupling, dim);
+  }
+  if (scene.contact.enabled) {
+    out << "\n[contact]\n";
+    emit_keys(out, schema.contact, scene.contact, dim);
   }
   for (const auto& m : scene.materials) {
     out << "\n[material." << (is_bare_key(m.name) ? m.name : format_toml_value(KeyValue{m.name})) << "]\n";

@@ -451,6 +451,11 @@ TableSchema<BodySpec> body_keys() {
                         "and the force probes give); no elastic forces are computed for prescribed and fixed bodies, "
                         "the material only sets the mass.")
                   .only_when("kind", {"solid"}),
+              boolean<S>("contact", &S::contact,
+                         "Solid or wall body: takes part in contact with the other bodies that do ([contact], "
+                         "docs/rigid_bodies.md); a free rigid or elastic body feels it, a wall or a fixed or "
+                         "prescribed body is a kinematic partner.")
+                  .only_when("kind", {"solid", "wall"}),
               choice_list<S>("rigid_locked", &S::rigid_locked, {"x", "y", "z", "rotation"},
                              "Free rigid body: the degrees of freedom held, e.g. [\"x\", \"rotation\"] for a body "
                              "that only heaves: a listed axis keeps its velocity component 0, rotation keeps the "
@@ -656,6 +661,26 @@ TableSchema<OutputSpec> output_keys() {
           }};
 }
 
+TableSchema<ContactSpec> contact_keys() {
+  using S = ContactSpec;
+  return {"contact", "Contact between the bodies with contact = true (docs/rigid_bodies.md): Hertz-Mindlin particle pairs "
+                     "with restitution damping and Coulomb friction; optional (the defaults below).",
+          {
+              number<S>("restitution", [](auto& c) -> auto& { return c.params.restitution; }, "", bounds::gt_le(0, 1),
+                        "Coefficient of restitution e of a normal impact (Tsuji et al. 1992 damping: the same e at "
+                        "every impact speed); 1: elastic."),
+              number<S>("friction_coefficient", [](auto& c) -> auto& { return c.params.friction_coefficient; }, "",
+                        bounds::ge(0), "Coulomb friction coefficient mu (0: frictionless), with Mindlin's tangential spring "
+                                       "(a body at rest on a slope flatter than atan(mu) stays)."),
+              number<S>("steps_per_contact", [](auto& c) -> auto& { return c.params.steps_per_contact; }, "",
+                        bounds::ge(5), "The solid's step is at most Hertz's contact time of one particle on a plane "
+                                       "at the fastest approach over this many."),
+              text<S>("wall_material", &S::wall_material,
+                      "E and nu of the wall bodies that take part: a preset (aluminium, mild_steel, tin, rubber) or "
+                      "the NAME of a [material.NAME] table."),
+          }};
+}
+
 TableSchema<HealthSpec> health_keys() {
   using S = HealthSpec;
   return {"health", "Blow-up detection (docs/reliability.md): limits checked after every step besides finite values, the "
@@ -682,7 +707,7 @@ TableSchema<HealthSpec> health_keys() {
 SceneSchema make_scene_schema() {
   return {simulation_keys(), domain_keys(),  time_step_keys(),  mps_keys(),  fluid_keys(), solid_keys(),
           material_keys(),   body_keys(),    probe_keys(),      constraint_keys(), load_keys(),  tether_keys(), output_keys(),
-          coupling_keys(),   health_keys()};
+          coupling_keys(),   contact_keys(), health_keys()};
 }
 
 std::vector<MaterialSpec> material_presets() {
@@ -904,6 +929,7 @@ std::string scene_schema_markdown() {
   markdown_rows(out, s.fluid, "fluid.");
   markdown_rows(out, s.solid, "solid.");
   markdown_rows(out, s.coupling, "coupling.");
+  markdown_rows(out, s.contact, "contact.");
   markdown_rows(out, s.material, "material.NAME.");
   markdown_rows(out, s.body, "body[].");
   markdown_rows(out, s.probe, "probe[].");

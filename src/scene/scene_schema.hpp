@@ -134,6 +134,7 @@ struct SceneSchema {
   TableSchema<TetherSpec> tether;      ///< each [[tether]]
   TableSchema<OutputSpec> output;
   TableSchema<CouplingSpec> coupling;
+  TableSchema<ContactSpec> contact;
   TableSchema<HealthSpec> health;
 };
 

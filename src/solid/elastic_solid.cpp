@@ -79,6 +79,7 @@ void ElasticSolid<Dim>::initialize() {
   external_work_j_ = 0;
   constraint_work_j_ = 0;
   load_work_j_ = 0;
+  contact_work_j_ = 0;
   initialized_ = true;
 }
 
@@ -95,6 +96,9 @@ void ElasticSolid<Dim>::build_local_data() {
   F_.assign(n, MatD::Identity());
   M_.assign(n, MatD::Zero());
   internal_force_.assign(n, VecD::Zero());
+  contact_force_.assign(n, VecD::Zero());
+  contact_scratch_old_.assign(n, VecD::Zero());
+  contact_dx_.assign(n, VecD::Zero());
   const auto body = ps_[ps_.body];
   for (Index k = 0; k < n; ++k) {
     const std::int32_t b = body[s.begin + k];
@@ -117,6 +121,7 @@ void ElasticSolid<Dim>::ensure_reference() {
   if (same) return;
   for (Real wk : work_) external_work_j_ += wk;
   build_local_data();  // the particles were reordered: rebuild from the reference positions
+  if (contact_) build_contact_participants();
 }
 
 template <int Dim>
@@ -226,13 +231,14 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
     const Acc a = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {
       const Index i = b + k;
       if (con[i] != value) return Acc::Zero();
-      const VecD f = fe[i] + g / inv_mass_[k];
+      const VecD f = fe[i] + contact_force_[k] + g / inv_mass_[k];
       Acc r;
       r.template head<Dim>() = f;
+      // the contact's torque about the particle's centre (particle_contact.hpp) is added as it is
       if constexpr (Dim == 2) {
-        r[Dim] = RigidBody<Dim>::cross(x[i] - c, f);
+        r[Dim] = RigidBody<Dim>::cross(x[i] - c, f) + (contact_ ? contact_torque_[k] : 0.0);
       } else {
-        r.template tail<3>() = RigidBody<Dim>::cross(x[i] - c, f);
+        r.template tail<3>() = RigidBody<Dim>::cross(x[i] - c, f) + (contact_ ? contact_torque_[k] : Vec<3>::Zero());
       }
       return r;
     });
@@ -269,10 +275,147 @@ void ElasticSolid<Dim>::place_rigid_particles(bool count_work) {
     const Pose& p = pose[con[i]];
     if (p.body == nullptr) return;
     const VecD xn = p.body->position_of(X[i], p.R);
-    if (count_work) work_[k] += fe[i].dot(xn - x[i]);
+    if (count_work) {
+      work_[k] += fe[i].dot(xn - x[i]);
+      if (contact_) contact_dx_[k] = xn - x[i];
+    }
     x[i] = xn;
     v[i] = p.body->velocity_at(xn, p.omega);
   });
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::enable_contact(const ContactParams& params,
+                                       const std::vector<std::optional<ContactMaterial>>& material,
+                                       const std::vector<bool>& takes_part) {
+  if (!initialized_) throw std::logic_error("ElasticSolid: initialize() before enabling contact");
+  std::vector<ContactMaterial> used;
+  contact_material_of_body_.assign(takes_part.size(), -1);
+  for (std::size_t b = 0; b < takes_part.size(); ++b) {
+    if (!takes_part[b]) continue;
+    if (b >= material.size() || !material[b])
+      throw std::invalid_argument("contact: body " + std::to_string(b) + " takes part but has no material");
+    contact_material_of_body_[b] = static_cast<int>(used.size());
+    used.push_back(*material[b]);
+  }
+  contact_takes_part_ = takes_part;
+  contact_ = std::make_unique<ParticleContact<Dim>>(params, used, l0_);
+  contact_->set_periodic(periodic_);
+  build_contact_participants();
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::build_contact_participants() {
+  using Contact = ParticleContact<Dim>;
+  const auto body = ps_[ps_.body];
+  const auto id = ps_[ps_.id];
+  const auto x = ps_[ps_.position];
+  const auto X = ps_[reference_position_];
+  const auto con = ps_[constraint_];
+  auto takes_part = [&](Index i) {
+    const auto b = static_cast<std::size_t>(body[i]);
+    return b < contact_takes_part_.size() && contact_takes_part_[b];
+  };
+  std::vector<typename Contact::Participant> parts;
+  contact_local_.clear();
+  // Solid particles: a rigid body's and the kinematic ones' surface normals from the reference
+  // positions of their own body (a rigid body turns them with its rotation).
+  const Range s = ps_.range(Kind::Solid);
+  std::vector<std::vector<Index>> by_body(contact_takes_part_.size());
+  for (Index i = s.begin; i < s.end; ++i)
+    if (takes_part(i)) by_body[static_cast<std::size_t>(body[i])].push_back(i);
+  for (std::size_t b = 0; b < by_body.size(); ++b) {
+    const std::vector<Index>& list = by_body[b];
+    if (list.empty()) continue;
+    std::vector<VecD> pts;
+    std::vector<std::int64_t> keys;
+    std::vector<Index> which;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      pts.push_back(X[list[k]]);
+      keys.push_back(id[list[k]]);
+      which.push_back(static_cast<Index>(k));
+    }
+    const std::vector<VecD> normals = Contact::surface_normals(pts, keys, which, l0_);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const Index i = list[k];
+      typename Contact::Participant p;
+      p.index = i;
+      p.id = id[i];
+      p.body = body[i];
+      p.material = contact_material_of_body_[b];
+      p.mass_kg = 1.0 / inv_mass_[i - s.begin];
+      const std::uint8_t c = con[i];
+      if (c == 0) {
+        p.group = -2;  // elastic: no normal, each particle its own group
+      } else if (constraint_sets_[c - 1].type == SolidConstraint::Rigid) {
+        p.group = constraint_sets_[c - 1].rigid;
+        p.frame = constraint_sets_[c - 1].rigid;
+        p.normal = normals[k];
+      } else {
+        p.group = Contact::kKinematic;
+        p.normal = normals[k];
+      }
+      parts.push_back(p);
+      contact_local_.push_back(static_cast<std::ptrdiff_t>(i - s.begin));
+    }
+  }
+  // Wall particles: normals from every wall and dummy particle (the material behind the surface).
+  const Range w = ps_.range(Kind::Wall), d = ps_.range(Kind::Dummy);
+  std::vector<Index> wall_which;
+  for (Index i = w.begin; i < w.end; ++i)
+    if (takes_part(i)) wall_which.push_back(i - w.begin);
+  if (!wall_which.empty()) {
+    std::vector<VecD> pts;
+    std::vector<std::int64_t> keys;
+    for (Index i = w.begin; i < w.end; ++i) pts.push_back(x[i]), keys.push_back(id[i]);
+    for (Index i = d.begin; i < d.end; ++i) pts.push_back(x[i]), keys.push_back(id[i]);
+    const std::vector<VecD> normals = Contact::surface_normals(pts, keys, wall_which, l0_);
+    for (std::size_t k = 0; k < wall_which.size(); ++k) {
+      const Index i = w.begin + wall_which[k];
+      typename Contact::Participant p;
+      p.index = i;
+      p.id = id[i];
+      p.body = body[i];
+      p.material = contact_material_of_body_[static_cast<std::size_t>(body[i])];
+      p.group = Contact::kKinematic;
+      p.normal = normals[k];
+      parts.push_back(p);
+      contact_local_.push_back(-1);
+    }
+  }
+  contact_->set_participants(std::move(parts));
+}
+
+template <int Dim>
+void ElasticSolid<Dim>::compute_contact_forces(Real history_dt) {
+  if (!contact_) return;
+  std::vector<typename ParticleContact<Dim>::Frame> frames(rigid_.size());
+  for (std::size_t r = 0; r < rigid_.size(); ++r) frames[r] = {rigid_[r].rotation(), rigid_[r].mass_properties().mass_kg};
+  contact_totals_ = contact_->evaluate(ps_[ps_.position], ps_[ps_.velocity], frames, history_dt, contact_scratch_,
+                                       contact_torque_scratch_);
+  std::fill(contact_force_.begin(), contact_force_.end(), VecD::Zero());
+  contact_torque_.assign(contact_force_.size(), RigidBody<Dim>::zero_angular());
+  const auto con = ps_[constraint_];
+  const Index b = ref_.solid.begin;
+  for (std::size_t k = 0; k < contact_local_.size(); ++k) {
+    const std::ptrdiff_t l = contact_local_[k];
+    if (l < 0 || !moves_freely(con[b + static_cast<Index>(l)])) continue;
+    contact_force_[static_cast<std::size_t>(l)] = contact_scratch_[k];
+    contact_torque_[static_cast<std::size_t>(l)] = contact_torque_scratch_[k];  // used by rigid bodies only
+  }
+}
+
+template <int Dim>
+std::vector<typename ElasticSolid<Dim>::Spin> ElasticSolid<Dim>::contact_body_torques() const {
+  std::vector<Spin> T(rigid_.size(), RigidBody<Dim>::zero_angular());
+  const auto con = ps_[constraint_];
+  const Index b = ref_.solid.begin;
+  for (Index k = 0; k < ref_.size(); ++k) {  // serial: few bodies, a fixed order
+    const std::uint8_t c = con[b + k];
+    if (c != 0 && constraint_sets_[c - 1].type == SolidConstraint::Rigid)
+      T[static_cast<std::size_t>(constraint_sets_[c - 1].rigid)] += contact_torque_[k];
+  }
+  return T;
 }
 
 template <int Dim>
@@ -313,6 +456,7 @@ Real ElasticSolid<Dim>::stable_dt(Real vmax) const {
   // The rigid bodies' springs (explicit: h <= C_s / omega_n), infinite without one.
   Real spring = std::numeric_limits<Real>::infinity();
   for (const RigidBody<Dim>& body : rigid_) spring = std::min(spring, body.spring_stable_dt(params_.time_step_safety));
+  if (contact_) spring = std::min(spring, contact_->stable_dt(vmax, gravity().norm()));  // Hertz's contact time
   if (max_wave_speed_ <= 0 || all_constrained_) return spring;
   if (params_.fixed_substep_dt_s > 0) return std::min(spring, params_.fixed_substep_dt_s);  // the user's, unchecked here
   return std::min(spring, solid_stable_dt(params_.time_step_safety, l0_, max_wave_speed_, vmax));
@@ -377,6 +521,8 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
   // Forces at the current positions: one evaluation per call on top of one per sub-step, so that
   // positions or external forces changed between calls are always seen.
   compute_internal_forces();
+  compute_contact_forces(0);
+  if (contact_) contact_body_torque_old_ = contact_body_torques();
   const Index N = ref_.size();
   const Index b = ref_.solid.begin;
   auto x = ps_[ps_.position];
@@ -416,18 +562,23 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
       });
     // Free rigid bodies: kick (dt/2) with the forces at x^n, drift (dt); their particles are placed
     // after the loop below, which leaves them alone.
+    std::vector<typename RigidBody<Dim>::Orientation> turned_from;
     if (!rigid_.empty()) {
       kick_rigid_bodies(0.5 * h);
-      for (RigidBody<Dim>& body : rigid_) body.drift(h);
+      for (RigidBody<Dim>& body : rigid_) {
+        turned_from.push_back(body.state().orientation);
+        body.drift(h);
+      }
     }
     // kick (dt/2) + drift (dt)
     for_each_index(0, N, [&](Index k) {
       const Index i = b + k;
       const std::uint8_t cs = con[i];
       if (cs == 0) {
-        const VecD a = (internal_force_[k] + fe[i] + r0 * fl[i]) * inv_mass_[k] + g - c * v[i];
+        const VecD a = (internal_force_[k] + contact_force_[k] + fe[i] + r0 * fl[i]) * inv_mass_[k] + g - c * v[i];
         v[i] += 0.5 * h * a;
         const VecD dx = h * v[i];
+        if (contact_) contact_dx_[k] = dx;
         work_[k] += (fe[i] + rh * fl[i]).dot(dx);
         x[i] += dx;
       } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
@@ -449,6 +600,25 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
     if (!rigid_.empty()) place_rigid_particles(true);
     time_s_ = t1;
     compute_internal_forces();
+    if (contact_) {  // the contact at x^{n+1}; its work over the sub-step by the trapezoidal rule
+      std::swap(contact_force_, contact_scratch_old_);
+      compute_contact_forces(h);
+      contact_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
+        return moves_freely(con[b + k]) ? 0.5 * (contact_force_[k] + contact_scratch_old_[k]).dot(contact_dx_[k]) : 0.0;
+      });
+      // the torques' work on the rigid bodies: (T^n + T^{n+1}) / 2 . (the rotation over the sub-step)
+      const std::vector<Spin> now = contact_body_torques();
+      for (std::size_t r = 0; r < rigid_.size(); ++r) {
+        if constexpr (Dim == 2) {
+          contact_work_j_ += 0.5 * (now[r] + contact_body_torque_old_[r]) * (rigid_[r].state().orientation - turned_from[r]);
+        } else {
+          const Eigen::Quaternion<Real> dq = rigid_[r].state().orientation * turned_from[r].conjugate();
+          const Eigen::AngleAxis<Real> aa(dq);
+          contact_work_j_ += 0.5 * (now[r] + contact_body_torque_old_[r]).dot(aa.angle() * aa.axis());
+        }
+      }
+      contact_body_torque_old_ = now;
+    }
     if (prescribed)
       constraint_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
         const Index i = b + k;
@@ -461,7 +631,8 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
       const Index i = b + k;
       const std::uint8_t cs = con[i];
       if (cs == 0) {
-        v[i] = (v[i] + 0.5 * h * ((internal_force_[k] + fe[i] + r1 * fl[i]) * inv_mass_[k] + g)) / (1 + 0.5 * h * c);
+        v[i] = (v[i] + 0.5 * h * ((internal_force_[k] + contact_force_[k] + fe[i] + r1 * fl[i]) * inv_mass_[k] + g)) /
+               (1 + 0.5 * h * c);
       } else if (constraint_sets_[cs - 1].type == SolidConstraint::Clamped) {
         v[i] = VecD::Zero();
       } else if (constraint_sets_[cs - 1].type == SolidConstraint::PrescribedVelocity) {
@@ -495,6 +666,8 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
     }
     st.min_jacobian_particle = b + worst;
   }
+  st.contact_pairs = contact_totals_.touching_pairs;
+  st.contact_max_overlap_m = contact_totals_.max_overlap_m;
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return st;
 }
@@ -569,6 +742,8 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   for (Real wk : work_) t.external_work_j += wk;
   t.constraint_work_j = constraint_work_j_;
   t.load_work_j = load_work_j_;
+  t.contact_work_j = contact_work_j_;
+  t.contact_energy_j = contact_totals_.elastic_energy_j;
   // A rigid body's particles carry V + omega x r; the spin of each particle about its own centre
   // (m l0^2 / 6 per axis, in the body's inertia, rigid_body.hpp) is added here.
   for (const RigidBody<Dim>& body : rigid_) {

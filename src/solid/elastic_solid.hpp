@@ -29,12 +29,14 @@
 #include "core/particles.hpp"
 #include "core/types.hpp"
 #include "solid/elastic_constants.hpp"
+#include "solid/particle_contact.hpp"
 #include "solid/rigid_body.hpp"
 #include "solid/solid_material.hpp"
 #include "solid/solid_params.hpp"
 #include "solid/solid_reference.hpp"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <type_traits>
 #include <vector>
@@ -48,6 +50,8 @@ struct SolidStepStats {
   Real min_jacobian = 1;      ///< min det F after the step (<= 0: an inverted particle)
   Index min_jacobian_particle = -1;  ///< container index of a particle with det F <= 0 (or non-finite), else -1
   Real wall_s = 0;            ///< wall-clock time of the call
+  Index contact_pairs = 0;    ///< touching contact pairs after the step
+  Real contact_max_overlap_m = 0;  ///< largest contact overlap after the step
 };
 
 /// Conserved and budget quantities of all solid particles (2D: per metre of span).
@@ -70,8 +74,12 @@ struct SolidTotals {
   Real load_work_j = 0;          ///< work of the loads on the free particles since t = 0 (part of external_work_j)
   Real joint_energy_j = 0;       ///< potential energy of the rigid bodies' springs, k s^2 / 2
   Real joint_work_j = 0;         ///< work of the rigid bodies' dampers since t = 0 (<= 0)
+  Real contact_energy_j = 0;     ///< elastic energy of the touching contact pairs now (particle_contact.hpp)
+  /// Work of the contact forces on the moving solid particles since t = 0 (trapezoidal in each
+  /// sub-step); with contact_energy_j: dissipated = -(contact_work_j + contact_energy_j - its value at t = 0)
+  Real contact_work_j = 0;
   [[nodiscard]] Real mechanical_energy_j() const {
-    return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j + joint_energy_j;
+    return kinetic_energy_j + strain_energy_j + hourglass_energy_j + gravity_energy_j + joint_energy_j + contact_energy_j;
   }
 };
 
@@ -133,6 +141,18 @@ class ElasticSolid {
     if (!(tether.length_m > 0)) tether.length_m = (body.position_of(tether.point_m, body.rotation()) - tether.anchor_m).norm();
     body.add_tether(tether);
   }
+  /// Contact between bodies (solid/particle_contact.hpp): takes_part[b] for each scene body b (solid
+  /// or wall), material[b] its elastic constants (needed where takes_part). Call after every
+  /// constraint and rigid body was set up. Free rigid and elastic particles feel the contact force;
+  /// clamped, prescribed and wall particles are kinematic partners. The solid's step then resolves
+  /// the contact time (ParticleContact::stable_dt).
+  void enable_contact(const ContactParams& params, const std::vector<std::optional<ContactMaterial>>& material,
+                      const std::vector<bool>& takes_part);
+  [[nodiscard]] const ParticleContact<Dim>* contact() const { return contact_.get(); }
+  /// The contact force on local solid particle k = i - range(Solid).begin at the last evaluation.
+  [[nodiscard]] const std::vector<VecD>& contact_forces() const { return contact_force_; }
+  /// The contact's totals at the last evaluation (the end of the last advance call).
+  [[nodiscard]] const typename ParticleContact<Dim>::Totals& contact_totals() const { return contact_totals_; }
   /// The particle moves by its own equations (elastic, or as part of a free rigid body), not by a
   /// constraint (clamped, prescribed): constraint field value c.
   [[nodiscard]] bool moves_freely(std::uint8_t c) const {
@@ -190,10 +210,13 @@ class ElasticSolid {
     Real constraint_work_j = 0;
     Real load_work_j = 0;
     std::vector<typename RigidBody<Dim>::State> rigid;  ///< of each free rigid body
+    std::vector<typename ParticleContact<Dim>::History> contact;  ///< tangential history of the touching pairs
+    Real contact_work_j = 0;
   };
   [[nodiscard]] IntegratorState integrator_state() const {
-    IntegratorState s{time_s_, substeps_, external_work_j_, work_, constraint_work_j_, load_work_j_, {}};
+    IntegratorState s{time_s_, substeps_, external_work_j_, work_, constraint_work_j_, load_work_j_, {}, {}, contact_work_j_};
     for (const RigidBody<Dim>& r : rigid_) s.rigid.push_back(r.state());
+    if (contact_) s.contact = contact_->history();
     return s;
   }
   void restore_integrator_state(const IntegratorState& s) {
@@ -205,6 +228,8 @@ class ElasticSolid {
     load_work_j_ = s.load_work_j;
     if (s.rigid.size() != rigid_.size()) throw std::invalid_argument("ElasticSolid: restored rigid bodies do not match");
     for (std::size_t r = 0; r < rigid_.size(); ++r) rigid_[r].set_state(s.rigid[r]);
+    contact_work_j_ = s.contact_work_j;
+    if (contact_) contact_->set_history(s.contact);
   }
   /// m = rho l0^d of particle index i [kg; 2D: kg per metre of span].
   [[nodiscard]] Real particle_mass(Index i) const;
@@ -232,6 +257,13 @@ class ElasticSolid {
   void build_local_data();
   void ensure_reference();
   void compute_internal_forces();
+  /// contact_force_[k] of every solid particle at the current x, v (zero without contact);
+  /// history_dt as ParticleContact::evaluate.
+  void compute_contact_forces(Real history_dt);
+  /// The sum of the contact torques (about the particles' centres) on each rigid body.
+  [[nodiscard]] std::vector<Spin> contact_body_torques() const;
+  /// The participants of the contact from the current particle order.
+  void build_contact_participants();
   [[nodiscard]] bool all_constrained() const;
   Index mark(const Selector& select, std::uint8_t value);
 
@@ -267,6 +299,17 @@ class ElasticSolid {
   std::vector<Real> inv_mass_, kappa_volume_, work_;
   std::vector<MatD> F_, M_;
   std::vector<VecD> internal_force_;
+  // contact (solid/particle_contact.hpp)
+  std::unique_ptr<ParticleContact<Dim>> contact_;
+  std::vector<bool> contact_takes_part_;
+  std::vector<int> contact_material_of_body_;  ///< index into the contact's materials, -1: none
+  std::vector<std::ptrdiff_t> contact_local_;  ///< per participant: its local solid index k, or -1 (a wall)
+  std::vector<VecD> contact_force_, contact_dx_;  ///< per local solid particle
+  std::vector<VecD> contact_scratch_, contact_scratch_old_;
+  std::vector<Spin> contact_torque_, contact_torque_scratch_;  ///< per local solid particle; per participant
+  std::vector<Spin> contact_body_torque_old_;  ///< per rigid body, the sum of the last evaluation before this one
+  Real contact_work_j_ = 0;
+  typename ParticleContact<Dim>::Totals contact_totals_;
 };
 
 extern template class ElasticSolid<2>;

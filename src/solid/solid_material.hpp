@@ -57,6 +57,11 @@ inline Real youngs_modulus_pa(const SolidMaterial& m) {
   return std::visit([](const auto& law) { return law.youngs_modulus_pa; }, m.law);
 }
 
+/// The small-strain Poisson's ratio nu of the law.
+inline Real poisson_ratio(const SolidMaterial& m) {
+  return std::visit([](const auto& law) { return law.poisson_ratio; }, m.law);
+}
+
 /// P = dW/dF [Pa].
 template <int Dim>
 inline Mat<Dim> first_piola(const MaterialModel& model, const Mat<Dim>& F) {

@@ -263,6 +263,14 @@ TEST(Restart, FreeRigidBodyRunIsBitForBit) {
                                 "--set output.interval_s=0.02");
 }
 
+// Contact (issue 19): a block sliding down a slope with friction; the tangential displacement of
+// every touching pair and the contact's work are in the checkpoint, so the slide continues bit for bit.
+TEST(Restart, ContactRunIsBitForBit) {
+  expect_restart_is_bit_for_bit("contact", kSource + "/examples/contact/slope_dry.toml",
+                                "--set simulation.end_time_s=0.06 --set output.checkpoint_interval_s=0.03 "
+                                "--set output.interval_s=0.03");
+}
+
 // The light plate under still water (tests/stability/plate_floor.toml): steps are retried and the
 // coupling's residual cap holds while the checkpoint is written (docs/coupling.md §9); both caps, the
 // retry log and the capped-step count continue from it.

@@ -48,7 +48,7 @@ TEST(SceneDocs, TableHasOneRowPerKey) {
                            s.mps.keys.size() + s.fluid.keys.size() + s.material.keys.size() + s.body.keys.size() +
                            s.probe.keys.size() + s.output.keys.size() +
                            s.solid.keys.size() + s.constraint.keys.size() + s.load.keys.size() + s.tether.keys.size() +
-                           s.coupling.keys.size() + s.health.keys.size();
+                           s.coupling.keys.size() + s.contact.keys.size() + s.health.keys.size();
   const std::string table = scene_schema_markdown();
   std::size_t rows = 0;
   for (char c : table) rows += c == '\n';
