@@ -311,6 +311,27 @@ def pendulum(out, rows):
                 met=e is not None and abs(e) <= 0.005)
 
 
+def contact(out, rows):
+    rs = {r["check"]: r for r in rows["contact"]}
+    hz = [r for k, r in rs.items() if k.startswith("hertz_contact_time")]
+    fm = [r for k, r in rs.items() if k.startswith("hertz_peak_force")]
+    rb = [r for k, r in rs.items() if k.startswith("restitution")]
+    sl = rs["slide_30deg_acceleration_m_s2"]
+    st = rs["stick_15deg_drift_l0"]
+    errs = [abs(num(r["error"])) for r in hz + fm]
+    rerr = [abs(num(r["error"])) for r in rb]
+    met = (max(errs) <= 0.01 and len(rb) == 3 and max(rerr) <= 0.02 and abs(num(sl["error"])) <= 0.01
+           and num(st["value"]) <= 1e-3)
+    return dict(l0="0.01", particles="5 / 18 / 32 solid", steps="–", wall_s=[None],
+                error=f"Hertz sphere: contact time {pct(num(hz[0]['error']), '+.2f')} %, peak force "
+                      f"{pct(num(fm[0]['error']), '+.3f')} % (two steps: the same); rebounds "
+                      + " / ".join(f(num(r["value"]), ".4f") for r in rb) + f" for e = 0.5; slope 15°: moved "
+                      f"{f(num(st['value']), '.0e')} l0; 30°: acceleration {pct(num(sl['error']), '+.3f')} % of Coulomb's",
+                target="Hertz's contact time and peak force within 1 %, each rebound within 2 % of e, stick below "
+                       "atan μ (1e-3 l0), slide at g(sin θ − μ cos θ) within 1 % (issue 19)",
+                met=met)
+
+
 def solitary_wave(out, rows):
     rs = rows["solitary_wave"]
 
@@ -470,6 +491,9 @@ CASES = [
      "(76 Hz, c = 150 N s/m), 3D, 0–0.1 s", "validate_spring_structure.py", [], spring_structure, None),
     ("pendulum", "a tethered block swinging as a pendulum, dry: a stiff tether at its centre of mass, L = 1 m, "
      "θ0 = 0.1 rad, 2D, 0–6 s", "validate_pendulum.py", [], pendulum, None),
+    ("contact", "contact, dry: a sphere (one particle of a rigid steel body) on a steel wall at 0.5 m/s (Hertz, "
+     "Johnson 1985); an HDPE block dropped flat, e = 0.5; a block on a slope, μ = 0.4, at 15° and 30°; 2D",
+     "validate_contact.py", [], contact, None),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

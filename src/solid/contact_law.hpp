@@ -9,9 +9,9 @@
 //           along a lattice axis (a wall's or a rigid or fixed body's face; particle_contact.hpp),
 //           a's centre at least l0/2 in front of b's: overlap delta = l0 - (x_a - x_b) . n (the
 //           surfaces of both lie l0/2 from their centres), a sphere of radius R* = l0/2 on a plane,
-//           weighted by phi = prod_d hat(t_d / l0), t the offset along the surface in b's lattice
-//           frame: the weights of a lattice face sum to 1 at any t, so a particle sliding along a flat
-//           wall feels one flat plane, not the bumps of the lattice;
+//           weighted by phi = prod_d w(t_d / l0), w the quadratic B-spline (contact_hat), t the offset
+//           along the surface in b's lattice frame: the weights of a lattice face sum to 1 at any t,
+//           so a particle sliding along a flat wall feels one flat plane, not the bumps of the lattice;
 //   sphere: any other pair (elastic particles, edges and corners): delta = l0 - |x_a - x_b|, n along
 //           x_a - x_b, R* = l0/4 (two spheres of radius l0/2), phi = 1.
 // Normal force on a (along n):
@@ -128,9 +128,26 @@ inline Real hertz_peak_force_n(Real mass_kg, Real K, Real speed_m_s) {
   return K * d * std::sqrt(d);
 }
 
-/// The hat weight max(0, 1 - |s|), and its derivative.
-inline Real contact_hat(Real s) { return std::max(Real(0), 1 - std::abs(s)); }
-inline Real contact_hat_slope(Real s) { return std::abs(s) >= 1 ? 0 : s > 0 ? -1 : s < 0 ? 1 : 0; }
+/// The weight of one lattice patch along one axis: the quadratic B-spline of s (in l0), 3/4 - s^2 for
+/// |s| <= 1/2, (3/2 - |s|)^2 / 2 up to |s| = 3/2, and its derivative. The weights of the patches k l0
+/// apart sum to 1 at any s and reproduce s itself (sum_k k w(s - k) = s): the patches' forces act
+/// where the particle is, so a flat face gives no torque; the slope is continuous and vanishes at the
+/// edge (a hat's would jump there, and a pair at the edge of its patch would feel a tangential force
+/// for nothing).
+inline Real contact_hat(Real s) {
+  const Real a = std::abs(s);
+  if (a <= 0.5) return 0.75 - a * a;
+  if (a < 1.5) return 0.5 * (1.5 - a) * (1.5 - a);
+  return 0;
+}
+inline Real contact_hat_slope(Real s) {
+  const Real a = std::abs(s), sg = s < 0 ? -1 : 1;
+  if (a <= 0.5) return -2 * s;
+  if (a < 1.5) return -sg * (1.5 - a);
+  return 0;
+}
+/// How far along a face a patch's weight reaches [l0].
+inline constexpr Real kContactPatchReach = 1.5;
 
 /// One pair's normal and tangential law (the file's comment), for a geometry already known.
 struct ContactPairInput {

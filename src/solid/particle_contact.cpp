@@ -19,7 +19,7 @@ Vec<3> cross(const Vec<3>& r, const Vec<3>& f) { return r.cross(f); }
 
 template <int Dim>
 ParticleContact<Dim>::ParticleContact(ContactParams params, std::vector<ContactMaterial> materials, Real l0)
-    : params_(params), materials_(std::move(materials)), l0_(l0), reach_(std::sqrt(Real(Dim)) * l0), skin_(0.3 * l0) {
+    : params_(params), materials_(std::move(materials)), l0_(l0), reach_(std::sqrt(1 + (Dim - 1) * kContactPatchReach * kContactPatchReach) * l0), skin_(0.3 * l0) {
   params_.validate();
   if (!(l0_ > 0)) throw std::invalid_argument("contact: particle spacing must be > 0");
   for (const ContactMaterial& m : materials_)
@@ -121,30 +121,38 @@ typename ParticleContact<Dim>::Geometry ParticleContact<Dim>::geometry(const Par
   };
   MatD Ra, Rb;
   const VecD na = world(a, Ra), nb = world(b, Rb);
-  // The plane side: the face particle whose normal faces the other best, with the other's centre at
-  // least l0/2 in front of its own (at or beyond its surface: the plane's overlap stays below l0/2);
-  // b on a tie.
+  // The plane side: a face particle with the other's centre at least l0/2 in front of its own (at or
+  // beyond its surface: the plane's overlap stays below l0/2). Where both qualify: a kinematic one
+  // (a wall), else the one whose normal faces the other better by more than round-off, else b (a
+  // choice that flipped with the round-off of a rotation would give mirror pairs different sides).
   const Real sb = nb.dot(r), sa = -na.dot(r);
-  const Real align_b = b.normal.squaredNorm() > 0 && sb >= 0.5 * l0_ ? sb / d : -1;
-  const Real align_a = a.normal.squaredNorm() > 0 && sa >= 0.5 * l0_ ? sa / d : -1;
-  if (align_b > 0 || align_a > 0) {
-    const bool plane_b = align_b >= align_a;
+  const bool face_b = b.normal.squaredNorm() > 0 && sb >= 0.5 * l0_;
+  const bool face_a = a.normal.squaredNorm() > 0 && sa >= 0.5 * l0_;
+  if (face_a || face_b) {
+    bool plane_b = face_b;
+    if (face_a && face_b) {
+      if (a.group == kKinematic) plane_b = false;
+      else if (b.group == kKinematic) plane_b = true;
+      else plane_b = !(sa > sb + 1e-9 * l0_);
+    }
     const VecD n = plane_b ? nb : VecD(-na);  // from b's surface towards a
     const MatD& R = plane_b ? Rb : Ra;
     const Real s = r.dot(n);
     const VecD t = R.transpose() * (r - s * n);  // the offset along the surface, in its lattice frame
+    // phi = prod over the face's own axes (the normal's axis has t = 0 and no factor)
+    const VecD n_frame = R.transpose() * n;
     Real phi = 1;
-    VecD hat, slope;
+    VecD hat = VecD::Ones(), slope = VecD::Zero();
     for (int k = 0; k < Dim; ++k) {
+      if (std::abs(n_frame[k]) > 0.5) continue;  // the normal's axis
       hat[k] = contact_hat(t[k] / l0_);
       slope[k] = contact_hat_slope(t[k] / l0_) / l0_;
       phi *= hat[k];
     }
-    // d phi / dr: t = R^T (r - (r.n) n), and the normal's own component of t is 0 (its factor 1)
-    const VecD n_frame = R.transpose() * n;
+    // d phi / dr: t = R^T (r - (r.n) n)
     VecD grad = VecD::Zero();
     for (int k = 0; k < Dim; ++k) {
-      if (std::abs(n_frame[k]) > 0.5) continue;  // the normal's axis
+      if (std::abs(n_frame[k]) > 0.5) continue;
       Real others = 1;
       for (int j = 0; j < Dim; ++j)
         if (j != k) others *= hat[j];

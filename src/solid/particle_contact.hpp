@@ -5,7 +5,7 @@
 //
 // Participants are the particles of the bodies that take part: solid particles (elastic, of a free
 // rigid body, or kinematic: clamped or with prescribed motion) and wall particles (kinematic).
-// Pairs are sought among them with a cell list of radius sqrt(d) l0 + skin (the plane's reach),
+// Pairs are sought among them with a cell list of radius reach + skin (the plane's reach),
 // rebuilt when a participant has
 // moved more than skin / 2 since (so every pair that can touch is listed); two particles of one body,
 // and two kinematic particles, never pair. Each evaluation:
@@ -127,8 +127,8 @@ class ParticleContact {
   ContactParams params_;
   std::vector<ContactMaterial> materials_;
   Real l0_;
-  /// The farthest a touching pair can be: l0 along the normal and up to l0 along each direction of
-  /// the surface (the plane's weights reach that far), sqrt(d) l0.
+  /// The farthest a touching pair can be: l0 along the normal and up to 1.5 l0 along each direction
+  /// of the surface (the plane's weights reach that far, kContactPatchReach).
   Real reach_;
   Real skin_;
   Real alpha_;

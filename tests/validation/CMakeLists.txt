@@ -323,3 +323,16 @@ add_test(NAME validation.tethered_pendulum_dry
                  --binary $<TARGET_FILE:mpsfsi_app> --out ${CMAKE_CURRENT_BINARY_DIR}/pendulum --threads 1
                  ${mpsfsi_plot_arg})
 set_tests_properties(validation.tethered_pendulum_dry PROPERTIES LABELS validation TIMEOUT 120)
+
+# Contact between bodies, dry (examples/contact/; tools/validate_contact.py; issue 19): one particle
+# of a rigid steel body (a sphere of diameter l0) hitting a steel wall at 0.5 m/s against Hertz's
+# contact time and peak force (Johnson 1985 §11.4; 1 %, at two steps), its exit speed (0.1 %); an HDPE
+# block dropped flat on the floor, each of its first three rebounds against the set e = 0.5 (2 %); a
+# block on a slope with mu = 0.4 that stays at 15° (1e-3 l0) and slides at 30° with Coulomb's
+# g (sin - mu cos) (1 %). A wrong stiffness, damping, friction cap or sign misses these by far.
+# Measured: t_c +0.21 %, F_max -0.005 %, rebounds 0.4993 / 0.4979 / 0.4946, slide +0.000 %.
+add_test(NAME validation.contact_dry
+         COMMAND ${MPSFSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/validate_contact.py
+                 --binary $<TARGET_FILE:mpsfsi_app> --out ${CMAKE_CURRENT_BINARY_DIR}/contact --threads 1
+                 ${mpsfsi_plot_arg})
+set_tests_properties(validation.contact_dry PROPERTIES LABELS validation TIMEOUT 120)
