@@ -82,6 +82,17 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
         spring.damping_n_s_m = body.spring_damping_n_s_m;
         solid->set_rigid_spring(solid->rigid_bodies().size() - 1, spring);
       }
+      if (body.joint != "none") {  // a hinge or slider to the ground (the parser checked the axis)
+        using Joint = typename RigidBody<Dim>::Joint;
+        Joint joint;
+        joint.type = body.joint == "hinge" ? Joint::Type::Hinge : Joint::Type::Slider;
+        joint.point_m = to_vec<Dim>(body.joint_point_m);
+        joint.axis = Vec<3>(body.joint_axis[0], body.joint_axis[1], body.joint_axis[2]);
+        if (Dim == 2 && joint.type == Joint::Type::Hinge) joint.axis = Vec<3>(0, 0, 1);
+        joint.stiffness_n_m_rad = body.joint_stiffness_n_m_rad;
+        joint.damping_n_m_s_rad = body.joint_damping_n_m_s_rad;
+        solid->set_rigid_joint(solid->rigid_bodies().size() - 1, joint);
+      }
       continue;
     }
     const Vec<Dim> v = to_vec<Dim>(body.velocity_m_s);

@@ -216,10 +216,13 @@ void SolidRunModel<Dim>::exchange_rigid_bodies(HistoryArchive<Dim>& a, typename 
     auto mp = bodies[r].mass_properties();
     vec("centre_m", st.centre_m);
     vec("velocity_m_s", st.velocity_m_s);
-    if (a.loading())
+    if (a.loading()) {
       st.damper_work_j = a.scalar_or(p + "damper_work_j", 0.0);
-    else
+      st.joint_angle_rad = a.scalar_or(p + "joint_angle_rad", 0.0);
+    } else {
       a.scalar(p + "damper_work_j", st.damper_work_j);
+      a.scalar(p + "joint_angle_rad", st.joint_angle_rad);
+    }
     a.scalar(p + "mass_kg", mp.mass_kg);
     vec("reference_centre_m", mp.reference_centre_m);
     if constexpr (Dim == 2) {

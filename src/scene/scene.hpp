@@ -110,6 +110,13 @@ struct BodySpec {
   Point spring_axis{};
   Real spring_stiffness_n_m = 0;
   Real spring_damping_n_s_m = 0;
+  /// motion = rigid: a joint to the ground (solid/rigid_body.hpp): "none", "hinge" (turns about
+  /// joint_axis through joint_point_m, 2D: about z) or "slider" (translates along joint_axis only)
+  std::string joint = "none";
+  Point joint_point_m{};
+  Point joint_axis{0, 0, 1};
+  Real joint_stiffness_n_m_rad = 0;   ///< hinge: rotational spring k [N m/rad; 2D: per metre]
+  Real joint_damping_n_m_s_rad = 0;   ///< hinge: rotational damper c [N m s/rad; 2D: per metre]
   /// Solid or wall body: takes part in contact with the other bodies that do ([contact]; solid/
   /// particle_contact.hpp)
   bool contact = false;

@@ -1041,6 +1041,23 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
                  ": the scene is 2D: it has no axis \"z\"; expected " + e,
              e);
       }
+    if (b.kind == BodyKind::Solid && b.motion == BodyMotion::Rigid && b.joint != "none") {
+      if (!b.rigid_locked.empty()) {
+        const std::string e = "rigid_locked = [] with a joint (the joint decides the degrees of freedom)";
+        fail(node_or_table(t, "rigid_locked"), path + ".rigid_locked",
+             path + ".rigid_locked = " + format_toml_value(KeyValue{b.rigid_locked}) + ": the body has joint = \"" +
+                 b.joint + "\"; expected " + e,
+             e);
+      }
+      const int n = b.joint == "hinge" && dim == 2 ? 0 : (b.joint == "hinge" ? 3 : dim);  // the components that count
+      Real n2 = 0;
+      for (int a = 0; a < n; ++a) n2 += b.joint_axis[static_cast<std::size_t>(a)] * b.joint_axis[static_cast<std::size_t>(a)];
+      if (n > 0 && (!(n2 > 0) || !std::isfinite(n2))) {
+        const std::string e = "a non-zero direction for the " + b.joint + "'s axis";
+        fail(node_or_table(t, "joint_axis"), path + ".joint_axis",
+             path + ".joint_axis = " + point_text(b.joint_axis, dim) + ": expected " + e, e);
+      }
+    }
     if (b.spring_stiffness_n_m > 0 || b.spring_damping_n_s_m > 0) {
       Real n2 = 0;
       for (int a = 0; a < dim; ++a) n2 += b.spring_axis[static_cast<std::size_t>(a)] * b.spring_axis[static_cast<std::size_t>(a)];

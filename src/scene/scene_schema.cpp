@@ -475,6 +475,25 @@ TableSchema<BodySpec> body_keys() {
                         "Free rigid body: the direction of the spring-damper (normalised; required with a "
                         "spring).")
                   .only_when("motion", {"rigid"}),
+              text_choice<S>("joint", &S::joint, {"none", "hinge", "slider"},
+                             "Free rigid body: a joint to the ground (docs/rigid_bodies.md, \"Joints\"): hinge (the "
+                             "body turns about joint_axis through joint_point_m; in 2D about z) or slider (it "
+                             "translates along joint_axis without turning; a spring_* spring-damper acts along "
+                             "spring_axis). Exact: no drift. Not with rigid_locked.")
+                  .only_when("motion", {"rigid"})
+                  .omit_when_default(),
+              vector<S>("joint_point_m", &S::joint_point_m, "m", "Hinge: the pivot (fixed), a point of the body at t = 0.")
+                  .require()
+                  .only_when("joint", {"hinge"}),
+              vector<S>("joint_axis", &S::joint_axis, "",
+                        "Hinge (3D) and slider: the fixed direction of the axis (normalised); the 2D hinge turns about z.")
+                  .only_when("joint", {"hinge", "slider"}),
+              number<S>("joint_stiffness_n_m_rad", &S::joint_stiffness_n_m_rad, "N m/rad", bounds::ge(0),
+                        "Hinge: stiffness of a rotational spring that holds the initial angle (2D: per metre of span). 0: none.")
+                  .only_when("joint", {"hinge"}),
+              number<S>("joint_damping_n_m_s_rad", &S::joint_damping_n_m_s_rad, "N m s/rad", bounds::ge(0),
+                        "Hinge: rotational damping (2D: per metre of span). 0: none.")
+                  .only_when("joint", {"hinge"}),
               text_choice<S>("motion_law", [](auto& b) -> auto& { return b.motion_law.law; },
                              {"constant", "solitary_piston", "regular_piston", "table"},
                              "Prescribed motion: the translation s(t) along motion_axis added to velocity_m_s: "

@@ -134,6 +134,14 @@ class ElasticSolid {
     if (anchor_at_centre) spring.anchor_m = rigid_.at(r).state().centre_m;
     rigid_.at(r).set_spring(spring);
   }
+  /// A joint to the ground on rigid body r (RigidBody::Joint; its reference pivot the pivot itself:
+  /// call at t = 0, the body in its reference configuration). The body's velocity is projected onto
+  /// the joint and its particles follow.
+  void set_rigid_joint(std::size_t r, typename RigidBody<Dim>::Joint joint) {
+    joint.reference_point_m = joint.point_m;
+    rigid_.at(r).set_joint(joint);
+    place_rigid_particles(false);
+  }
   /// A tether on rigid body r (RigidBody::Tether; length_m = 0: the distance from the attachment
   /// to the anchor now).
   void add_rigid_tether(std::size_t r, typename RigidBody<Dim>::Tether tether) {

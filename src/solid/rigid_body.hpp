@@ -57,6 +57,24 @@ class RigidBody {
     Orientation orientation = identity();   ///< R relative to the reference
     Angular angular_momentum_kg_m2_s = zero_angular();  ///< L about c (world frame)
     Real damper_work_j = 0;  ///< work of the spring's damper since t = 0 (<= 0)
+    Real joint_angle_rad = 0;  ///< hinge: the angle turned about its axis since t = 0
+  };
+  /// A joint to the ground, in reduced coordinates (no drift but round-off):
+  ///  hinge   the body turns about the fixed axis a through the fixed pivot P (2D: a = z), P the
+  ///          body point X_p where it was at t = 0: one degree of freedom, the angle phi,
+  ///            I_P dphi'/dt = a . (T + (c - P) x F) - k phi - c_r phi',   I_P = a . I_w a + M |a x (c - P)|^2,
+  ///          c = P + R (C_0 - X_p), V = phi' a x (c - P); an optional rotational spring-damper (k, c_r);
+  ///  slider  the body translates along the fixed axis a without turning: M dV_a/dt = a . F (plus the
+  ///          body's linear spring-damper along a, Spring).
+  /// The reaction that holds the rest is whatever it takes (it does no work).
+  struct Joint {
+    enum class Type : std::uint8_t { None = 0, Hinge = 1, Slider = 2 };
+    Type type = Type::None;
+    VecD point_m = VecD::Zero();            ///< hinge: P (world, fixed)
+    VecD reference_point_m = VecD::Zero();  ///< hinge: X_p, the pivot's reference position on the body
+    Vec<3> axis = Vec<3>(0, 0, 1);          ///< unit axis (2D hinge: z; slider: in the plane)
+    Real stiffness_n_m_rad = 0;             ///< hinge: k [N m/rad; 2D: per metre]
+    Real damping_n_m_s_rad = 0;             ///< hinge: c_r [N m s/rad; 2D: per metre]
   };
   /// A linear spring-damper between the body's centre and its initial position, along a unit axis
   /// (the structure on a force transducer of seed 003): F = -(k s + c ds/dt) axis with s = axis . (c -
@@ -179,6 +197,49 @@ class RigidBody {
     return e;
   }
   void set_spring(const Spring& sp) { spring_ = sp; }
+  /// The joint (at t = 0: P = X_p where the body is now); projects the velocity onto it (slider: V
+  /// along the axis, no spin; hinge: the rate with the body's angular momentum about the axis).
+  void set_joint(const Joint& j) {
+    joint_ = j;
+    joint_.axis.normalize();
+    if (j.type == Joint::Type::Slider) {
+      const VecD a = slider_axis();
+      state_.velocity_m_s = a.dot(state_.velocity_m_s) * a;
+      state_.angular_momentum_kg_m2_s = zero_angular();
+    } else if (j.type == Joint::Type::Hinge) {
+      // the rate that keeps the angular momentum about the pivot's axis: a . (L + M (c - P) x V) / I_P
+      const Angular Lp = state_.angular_momentum_kg_m2_s +
+                         mass_.mass_kg * cross(state_.centre_m - joint_.point_m, state_.velocity_m_s);
+      Real La = 0;
+      if constexpr (Dim == 2) {
+        La = Lp;
+      } else {
+        La = joint_.axis.dot(Lp);
+      }
+      set_hinge_rate(La / hinge_inertia());
+    }
+  }
+  [[nodiscard]] const Joint& joint() const { return joint_; }
+  /// Hinge: phi' = a . omega [rad/s].
+  [[nodiscard]] Real hinge_rate() const {
+    const Angular w = angular_velocity();
+    if constexpr (Dim == 2) {
+      return w;
+    } else {
+      return joint_.axis.dot(w);
+    }
+  }
+  /// Hinge: I_P about the axis [kg m^2; 2D: per metre] (constant: the body turns about that axis).
+  [[nodiscard]] Real hinge_inertia() const {
+    const VecD d = state_.centre_m - joint_.point_m;
+    if constexpr (Dim == 2) {
+      return mass_.inertia_kg_m2 + mass_.mass_kg * d.squaredNorm();
+    } else {
+      const Mat<3> R = rotation();
+      const Vec<3>& a = joint_.axis;
+      return a.dot(R * mass_.inertia_kg_m2 * R.transpose() * a) + mass_.mass_kg * a.cross(d).squaredNorm();
+    }
+  }
   /// The spring-damper's force on the body at the current state (zero without a spring).
   [[nodiscard]] VecD spring_force() const {
     if (!spring_.active()) return VecD::Zero();
@@ -188,7 +249,8 @@ class RigidBody {
   /// k s^2 / 2 [J; 2D: J/m].
   [[nodiscard]] Real spring_energy_j() const {
     const Real s = spring_.axis.dot(state_.centre_m - spring_.anchor_m);
-    return 0.5 * spring_.stiffness_n_m * s * s;
+    const Real phi = state_.joint_angle_rad;
+    return 0.5 * spring_.stiffness_n_m * s * s + 0.5 * joint_.stiffness_n_m_rad * phi * phi;
   }
   /// The largest step of the explicit spring and tethers: h <= safety / omega with the bound
   /// omega^2 <= k_s / M + sum_t k_t (1 / M + r_t^2 / I_min) (every joint acting at once, r_t the
@@ -212,6 +274,11 @@ class RigidBody {
     Real h = std::numeric_limits<Real>::infinity();
     if (w2 > 0) h = safety / std::sqrt(w2);
     if (c_eff > 0) h = std::min(h, safety * M / c_eff);
+    if (joint_.type == Joint::Type::Hinge) {  // the rotational spring-damper: k / I_P, I_P / c_r
+      const Real Ip = hinge_inertia();
+      if (joint_.stiffness_n_m_rad > 0) h = std::min(h, safety / std::sqrt(joint_.stiffness_n_m_rad / Ip));
+      if (joint_.damping_n_m_s_rad > 0) h = std::min(h, safety * Ip / joint_.damping_n_m_s_rad);
+    }
     return h;
   }
   /// The kick with the spring-damper's force added: V += dt (F + F_spring) / M, and the damper's work
@@ -238,6 +305,26 @@ class RigidBody {
   }
   /// V += dt F / M, L += dt T (F [N], T [N m] about c; 2D per metre), but for the held components.
   void kick(VecD force_n, Angular torque_n_m, Real dt) {
+    if (joint_.type == Joint::Type::Slider) {  // V along the axis only, no rotation
+      const VecD a = slider_axis();
+      state_.velocity_m_s = (a.dot(state_.velocity_m_s) + dt / mass_.mass_kg * a.dot(force_n)) * a;
+      return;
+    }
+    if (joint_.type == Joint::Type::Hinge) {  // about the pivot: the torque of F through c - P added
+      const Real w0 = hinge_rate();
+      const Angular Tp = torque_n_m + cross(state_.centre_m - joint_.point_m, force_n);
+      Real Ta = 0;
+      if constexpr (Dim == 2) {
+        Ta = Tp;
+      } else {
+        Ta = joint_.axis.dot(Tp);
+      }
+      Ta -= joint_.stiffness_n_m_rad * state_.joint_angle_rad + joint_.damping_n_m_s_rad * w0;
+      const Real w1 = w0 + dt * Ta / hinge_inertia();
+      if (joint_.damping_n_m_s_rad > 0) state_.damper_work_j -= joint_.damping_n_m_s_rad * w0 * dt * 0.5 * (w0 + w1);
+      set_hinge_rate(w1);
+      return;
+    }
     for (int d = 0; d < Dim; ++d)
       if (locked_translation_[static_cast<std::size_t>(d)]) force_n[d] = 0;
     if (locked_rotation_) torque_n_m = zero_angular();
@@ -246,6 +333,20 @@ class RigidBody {
   }
   /// c += dt V and the rotation over dt (the file's comment).
   void drift(Real dt) {
+    if (joint_.type == Joint::Type::Hinge) {  // turn by dt phi' about the axis, place c from the pivot
+      const Real w = hinge_rate();
+      if constexpr (Dim == 2) {
+        state_.orientation += dt * w;
+      } else {
+        Eigen::Quaternion<Real> q(Eigen::AngleAxis<Real>(dt * w, joint_.axis) * state_.orientation);
+        q.normalize();
+        state_.orientation = q;
+      }
+      state_.joint_angle_rad += dt * w;
+      state_.centre_m = joint_.point_m + rotation() * (mass_.reference_centre_m - joint_.reference_point_m);
+      set_hinge_rate(w);
+      return;
+    }
     state_.centre_m += dt * state_.velocity_m_s;
     if constexpr (Dim == 2) {
       state_.orientation += dt * state_.angular_momentum_kg_m2_s / mass_.inertia_kg_m2;
@@ -354,8 +455,25 @@ class RigidBody {
     return r;
   }
 
+  /// The slider's axis in the dimension.
+  [[nodiscard]] VecD slider_axis() const { return joint_.axis.template head<Dim>().normalized(); }
+  /// Hinge: the state of the rate phi' = w: omega = w a, L = I_w omega, V = omega x (c - P).
+  void set_hinge_rate(Real w) {
+    const VecD d = state_.centre_m - joint_.point_m;
+    if constexpr (Dim == 2) {
+      state_.angular_momentum_kg_m2_s = mass_.inertia_kg_m2 * w;
+      state_.velocity_m_s = point_velocity(VecD::Zero(), w, d);
+    } else {
+      const Vec<3> omega = w * joint_.axis;
+      const Mat<3> R = rotation();
+      state_.angular_momentum_kg_m2_s = R * mass_.inertia_kg_m2 * R.transpose() * omega;
+      state_.velocity_m_s = omega.cross(d);
+    }
+  }
+
   MassProperties mass_;
   State state_;
+  Joint joint_;
   std::array<bool, Dim> locked_translation_{};
   bool locked_rotation_ = false;
   Spring spring_;
