@@ -332,6 +332,22 @@ def contact(out, rows):
                 met=met)
 
 
+def cylinder_entry(out, rows):
+    rs = rows["cylinder_entry"]
+    fin = rs[-1]
+    m = re.search(r"^w\(T = 2\): (.*)$", out, re.M)
+    met = abs(num(fin["slope_err"])) <= 0.05 and num(fin["worst_T1_4"]) <= 0.05
+    return dict(l0=joined(rs, "l0_m", ".3g") + " (R/l0 = " + " / ".join(r["R_over_l0"] for r in rs) + ")",
+                particles=ints(rs, "particles"), steps=ints(rs, "steps"), wall_s=[num(r["wall_time_s"]) for r in rs],
+                error="initial slope dw/dT (T 0–0.5) " + " / ".join(pct(num(r["slope_err"]), "+.1f") for r in rs)
+                      + " % of (s − ½)/(s + ½); w(T = 1, 2, 4) at the finest l0 " + ", ".join(
+                          pct(num(fin[k]), "+.1f") for k in ("w_T1_err", "w_T2_err", "w_T4_err"))
+                      + " % of the data; largest |error| over T = 1–4 " + " / ".join(pct(num(r["worst_T1_4"]), ".1f") for r in rs)
+                      + " %; w(T = 2): " + (m.group(1).strip() if m else "–"),
+                target="initial slope within 5 % of 0.41, w within 5 % of the measured up to T = 4 (benchmarks-2.md C2)",
+                met=met)
+
+
 def solitary_wave(out, rows):
     rs = rows["solitary_wave"]
 
@@ -494,6 +510,8 @@ CASES = [
     ("contact", "contact, dry: a sphere (one particle of a rigid steel body) on a steel wall at 0.5 m/s (Hertz, "
      "Johnson 1985); an HDPE block dropped flat, e = 0.5; a block on a slope, μ = 0.4, at 15° and 30°; 2D",
      "validate_contact.py", [], contact, None),
+    ("cylinder_entry", "cylinder of relative density 1.2 released half immersed (Moyo & Greenhow 2000), free in heave, "
+     "2D, T = 0–4.5 (runs on 2 threads)", "validate_cylinder_entry.py", [], cylinder_entry, "cylinder_entry"),
     # 3D (issue 17)
     ("hydrostatic_3d", "3D hydrostatic tank, 0.5 m deep, 1 s", "validate_hydrostatic.py",
      ["--scene", "examples/hydrostatic_tank_3d/scene.toml"], hydrostatic, None),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "run/build_particles.hpp"
 
+#include "core/cell_list_search.hpp"
 #include "core/geometry.hpp"
 #include "core/triangle_mesh.hpp"
 #include "solid/cantilever_mode.hpp"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -91,7 +93,15 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
   const Real l0 = scene.particle_spacing_m;
   const PeriodicAxes periodic = periodic_axes(scene);
   const std::array<bool, 3> through{periodic.on(0), periodic.on(1), periodic.on(2)};
-  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+  // Fluid bodies that fill around the others come last: their lattice points taken by a solid or
+  // wall particle (closer than l0/2) are left out.
+  std::vector<std::size_t> order;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+      if ((scene.bodies[b].kind == BodyKind::Fluid && scene.bodies[b].fill_around) == (pass == 1)) order.push_back(b);
+  std::optional<CellListSearch<Dim>> taken;  // the non-fluid particles, for the bodies that fill around
+  std::size_t taken_count = 0;
+  for (const std::size_t b : order) {
     const BodySpec& body = scene.bodies[b];
     const ShapeSpec& s = body.shape;
     const auto id = static_cast<std::int32_t>(b);
@@ -144,6 +154,26 @@ void build_particles(const Scene& scene, ParticleSystem<Dim>& particles) {
         std::uniform_real_distribution<Real> shift(-body.perturbation_l0 * l0, body.perturbation_l0 * l0);
         for (auto& p : pts)
           for (int d = 0; d < Dim; ++d) p[d] += shift(rng);
+      }
+      if (body.kind == BodyKind::Fluid && body.fill_around) {
+        const auto kind = particles[particles.kind];
+        const auto x = particles[particles.position];
+        if (!taken) {
+          std::vector<Vec<Dim>> others;
+          for (Index i = 0; i < particles.size(); ++i)
+            if (kind[i] != Kind::Fluid) others.push_back(x[i]);
+          taken.emplace();
+          NeighborList unused;
+          if (!others.empty()) taken->build(others, 0.5 * l0, unused);
+          taken_count = others.size();
+        }
+        if (taken_count > 0) {
+          std::vector<Index> near;
+          std::erase_if(pts, [&](const Vec<Dim>& p) {
+            taken->query(p, 0.5 * l0, near);
+            return !near.empty();
+          });
+        }
       }
       particles.add_particles(particle_kind(body.kind), pts, id);
     }

@@ -129,6 +129,9 @@ struct BodySpec {
   Real mode_length_m = 0;          ///< free length L of the cantilever
   Real mode_tip_velocity_m_s = 0;  ///< transverse velocity of the tip (x = clamp + L), V_f c0 in Gray et al.
   Real perturbation_l0 = 0;        ///< fluid/solid: uniform random displacement in [-a, a] l0 per coordinate
+  /// fluid: the body fills its region except where a solid or wall body is (it may overlap them:
+  /// their particles take the lattice points), e.g. water around a floating or half-immersed body
+  bool fill_around = false;
   int source_line = 0;   ///< line of the [[body]] header in the scene file, for messages
 
   friend bool operator==(const BodySpec&, const BodySpec&) = default;

@@ -1146,6 +1146,9 @@ void Parser::check_scene(const Scene& scene, const toml::table& root) {
     for (std::size_t j = 0; j < i; ++j) {
       const BodySpec& bi = scene.bodies[i];
       const BodySpec& bj = scene.bodies[j];
+      // a fluid that fills around the other bodies may overlap solid and wall bodies
+      auto around = [](const BodySpec& f, const BodySpec& o) { return f.kind == BodyKind::Fluid && f.fill_around && o.kind != BodyKind::Fluid; };
+      if (around(bi, bj) || around(bj, bi)) continue;
       const bool ti = bi.shape.type == ShapeSpec::Type::Tank, tj = bj.shape.type == ShapeSpec::Type::Tank;
       const Box oi = occupied_box(bi), oj = occupied_box(bj);
       bool overlap = false;

@@ -546,6 +546,11 @@ TableSchema<BodySpec> body_keys() {
                         "Transverse (y) velocity of the cantilever tip, V_f c0 in Gray et al. (2001).")
                   .require()
                   .only_when("initial_velocity", {"cantilever_mode1"}),
+              boolean<S>("fill_around", &S::fill_around,
+                         "Fluid: fill the body's region except where a solid or wall body is: the fluid may overlap "
+                         "them (their particles take the lattice points), e.g. water around a half-immersed "
+                         "cylinder; false: bodies must not overlap.")
+                  .only_when("kind", {"fluid"}),
               number<S>("perturbation_l0", &S::perturbation_l0, "l0", bounds::ge_lt(0, 0.5),
                         "Fluid and solid bodies: displace every particle by an independent uniform amount in "
                         "[-a, a] l0 per coordinate (fixed seed per body: reproducible), to test the method on a "

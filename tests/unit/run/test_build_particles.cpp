@@ -143,3 +143,44 @@ TEST(BuildParticles, AnStlThatFillsNothingAsksAboutItsUnits) {
 
 }  // namespace
 }  // namespace mpsfsi
+
+namespace mpsfsi {
+namespace {
+
+// fill_around: the water fills its box except the lattice points a solid body takes (a half-immersed
+// cylinder): together they tile the lattice, no fluid particle within l0/2 of a solid one; without
+// fill_around the overlap is a scene error.
+TEST(BuildParticles, FluidFillsAroundASolidBody) {
+  const std::string scene = std::string(kScene) + R"(
+fill_around = true
+[[body]]
+name = "cylinder"
+kind = "solid"
+shape = "cylinder"
+center_m = [0.1, 0.1]
+radius_m = 0.05
+material = "aluminium"
+motion = "fixed"
+)";
+  const Scene s = parse_scene_string(scene, "f.toml");
+  ParticleSystem<2> ps;
+  build_particles<2>(s, ps);
+  const Index fluid = ps.count(Kind::Fluid), solid = ps.count(Kind::Solid);
+  ASSERT_GT(solid, 0u);
+  const auto x = ps[ps.position];
+  Index solid_in_box = 0;
+  Real closest = 1;
+  for (Index i = ps.range(Kind::Solid).begin; i < ps.range(Kind::Solid).end; ++i) {
+    if (x[i].y() < 0.1) ++solid_in_box;  // the box is [0, 0.2] x [0, 0.1]: the lower half of the cylinder
+    for (Index j = ps.range(Kind::Fluid).begin; j < ps.range(Kind::Fluid).end; ++j)
+      closest = std::min(closest, (x[i] - x[j]).norm());
+  }
+  EXPECT_EQ(fluid + solid_in_box, 200u);  // 20 x 10 lattice points
+  EXPECT_GE(closest, 0.01 * (1 - 1e-9));  // the nearest water is a lattice spacing away
+  std::string without = scene;
+  without.replace(without.find("fill_around = true"), 18, "");
+  EXPECT_THROW(parse_scene_string(without, "f.toml"), SceneError);
+}
+
+}  // namespace
+}  // namespace mpsfsi
