@@ -75,6 +75,21 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(const Scene& scene, ParticleSystem
       }
       if (solid->make_rigid(whole_body, held, held_rotation) == 0) continue;
       rigid_index[b] = static_cast<std::ptrdiff_t>(solid->rigid_bodies().size()) - 1;
+      if (body.rigid_mass_kg > 0 || body.rigid_inertia_kg_m2 != Point{}) {  // given mass properties
+        const auto r = static_cast<std::size_t>(rigid_index[b]);
+        auto mp = solid->rigid_bodies()[r].mass_properties();
+        const Real scale = body.rigid_mass_kg > 0 ? body.rigid_mass_kg / mp.mass_kg : 1.0;
+        mp.mass_kg *= scale;
+        if constexpr (Dim == 2) {
+          mp.inertia_kg_m2 = body.rigid_inertia_kg_m2[0] > 0 ? body.rigid_inertia_kg_m2[0] : scale * mp.inertia_kg_m2;
+        } else {
+          if (body.rigid_inertia_kg_m2 != Point{})
+            mp.inertia_kg_m2 = Vec<3>(body.rigid_inertia_kg_m2[0], body.rigid_inertia_kg_m2[1], body.rigid_inertia_kg_m2[2]).asDiagonal();
+          else
+            mp.inertia_kg_m2 *= scale;
+        }
+        solid->set_rigid_mass_properties_keeping_motion(r, mp);
+      }
       if (body.spring_stiffness_n_m > 0 || body.spring_damping_n_s_m > 0) {
         typename RigidBody<Dim>::Spring spring;
         spring.axis = to_vec<Dim>(body.spring_axis).normalized();  // the parser checked |axis| > 0

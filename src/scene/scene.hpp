@@ -108,6 +108,13 @@ struct BodySpec {
   /// motion = rigid: a linear spring-damper from the body's centre to its initial position along
   /// spring_axis (solid/rigid_body.hpp; 2D: per metre of span); 0 and 0: none
   Point spring_axis{};
+  /// motion = rigid: the body's mass [kg; 2D: kg/m] instead of its particles' (0: theirs), e.g. a
+  /// hollow container modelled as a solid block; its inertia follows (scaled by the mass ratio)
+  /// unless rigid_inertia_kg_m2 gives it
+  Real rigid_mass_kg = 0;
+  /// motion = rigid: the inertia about the centre of mass [kg m^2; 2D: kg m^2/m, the first component;
+  /// 3D: the moments about x, y, z of the reference frame]; zeros: from the particles
+  Point rigid_inertia_kg_m2{};
   Real spring_stiffness_n_m = 0;
   Real spring_damping_n_s_m = 0;
   /// motion = rigid: a joint to the ground (solid/rigid_body.hpp): "none", "hinge" (turns about

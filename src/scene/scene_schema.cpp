@@ -475,6 +475,16 @@ TableSchema<BodySpec> body_keys() {
                         "Free rigid body: the direction of the spring-damper (normalised; required with a "
                         "spring).")
                   .only_when("motion", {"rigid"}),
+              number<S>("rigid_mass_kg", &S::rigid_mass_kg, "kg", bounds::ge(0),
+                        "Free rigid body: its mass (2D: per metre of span, kg/m) instead of its particles' (e.g. a "
+                        "hollow container modelled as a solid block); the inertia is scaled with it unless "
+                        "rigid_inertia_kg_m2 is given. 0: from the particles and the material's density.")
+                  .only_when("motion", {"rigid"}),
+              vector<S>("rigid_inertia_kg_m2", &S::rigid_inertia_kg_m2, "kg m^2",
+                        "Free rigid body: the moments of inertia about its centre of mass (2D: the first component, "
+                        "per metre of span; 3D: about x, y and z of the reference frame, the products 0). Zeros: from "
+                        "the particles (scaled by rigid_mass_kg).")
+                  .only_when("motion", {"rigid"}),
               text_choice<S>("joint", &S::joint, {"none", "hinge", "slider"},
                              "Free rigid body: a joint to the ground (docs/rigid_bodies.md, \"Joints\"): hinge (the "
                              "body turns about joint_axis through joint_point_m; in 2D about z) or slider (it "

@@ -231,7 +231,7 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
     const Acc a = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {
       const Index i = b + k;
       if (con[i] != value) return Acc::Zero();
-      const VecD f = fe[i] + contact_force_[k] + g / inv_mass_[k];
+      const VecD f = fe[i] + contact_force_[k];  // gravity: M g at the centre, below
       Acc r;
       r.template head<Dim>() = f;
       // the contact's torque about the particle's centre (particle_contact.hpp) is added as it is
@@ -242,10 +242,11 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
       }
       return r;
     });
+    const VecD F = a.template head<Dim>() + body.mass_properties().mass_kg * g;  // the body's mass (maybe given)
     if constexpr (Dim == 2) {
-      body.kick_with_spring(a.template head<Dim>(), a[Dim], dt);
+      body.kick_with_spring(F, a[Dim], dt);
     } else {
-      body.kick_with_spring(a.template head<Dim>(), a.template tail<3>(), dt);
+      body.kick_with_spring(F, a.template tail<3>(), dt);
     }
   }
 }
@@ -711,10 +712,13 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   const VecD g = gravity();
   // (momentum d, angular 3, kinetic, strain, hourglass, gravity) in one reduction
   using Acc = Eigen::Matrix<Real, Dim + 7, 1>;
+  const auto con = ps_[constraint_];
   const Acc acc = reduce_sum<Acc>(0, N, Acc::Zero(), [&](Index k) -> Acc {
     const Index i = b + k;
     const Real m = 1.0 / inv_mass_[k];
     Acc a = Acc::Zero();
+    // a free rigid body's particles: its motion is counted as the body's, below (its mass may be given)
+    if (con[i] != 0 && constraint_sets_[con[i] - 1].type == SolidConstraint::Rigid) return a;
     a.template head<Dim>() = m * v[i];
     Vec<3> r = Vec<3>::Zero(), p = Vec<3>::Zero();
     r.template head<Dim>() = x[i];
@@ -744,19 +748,25 @@ SolidTotals<Dim> ElasticSolid<Dim>::totals() const {
   t.load_work_j = load_work_j_;
   t.contact_work_j = contact_work_j_;
   t.contact_energy_j = contact_totals_.elastic_energy_j;
-  // A rigid body's particles carry V + omega x r; the spin of each particle about its own centre
-  // (m l0^2 / 6 per axis, in the body's inertia, rigid_body.hpp) is added here.
+  // The free rigid bodies as bodies: M V, c x M V + L (L about c, the particles' own spin in I),
+  // M |V|^2 / 2 + L . omega / 2, -M g . c (their mass and inertia the body's, given or from the
+  // particles).
   for (const RigidBody<Dim>& body : rigid_) {
     t.joint_energy_j += body.spring_energy_j() + body.tether_energy_j();
     t.joint_work_j += body.state().damper_work_j;
-    const Real own = body.mass_properties().mass_kg * l0_ * l0_ / 6;
-    const auto w = body.angular_velocity();
+    const Real M = body.mass_properties().mass_kg;
+    const VecD c = body.state().centre_m, P = M * body.state().velocity_m_s;
+    t.linear_momentum_kg_m_s += P;
+    t.kinetic_energy_j += body.kinetic_energy_j();
+    t.gravity_energy_j -= M * g.dot(c);
+    Vec<3> r = Vec<3>::Zero(), p3 = Vec<3>::Zero();
+    r.template head<Dim>() = c;
+    p3.template head<Dim>() = P;
+    t.angular_momentum_kg_m2_s += r.cross(p3);
     if constexpr (Dim == 2) {
-      t.kinetic_energy_j += 0.5 * own * w * w;
-      t.angular_momentum_kg_m2_s.z() += own * w;
+      t.angular_momentum_kg_m2_s.z() += body.state().angular_momentum_kg_m2_s;
     } else {
-      t.kinetic_energy_j += 0.5 * own * w.squaredNorm();
-      t.angular_momentum_kg_m2_s += own * w;
+      t.angular_momentum_kg_m2_s += body.state().angular_momentum_kg_m2_s;
     }
   }
   if constexpr (Dim == 2) {

@@ -128,6 +128,21 @@ class ElasticSolid {
   void set_rigid_mass_properties(std::size_t r, const typename RigidBody<Dim>::MassProperties& m) {
     rigid_.at(r).set_mass_properties(m);
   }
+  /// Given mass properties of rigid body r at t = 0 (a scene's rigid_mass_kg / rigid_inertia_kg_m2):
+  /// the velocity and angular velocity stay, the momenta follow.
+  void set_rigid_mass_properties_keeping_motion(std::size_t r, const typename RigidBody<Dim>::MassProperties& m) {
+    RigidBody<Dim>& body = rigid_.at(r);
+    const auto w = body.angular_velocity();
+    body.set_mass_properties(m);
+    auto st = body.state();
+    if constexpr (Dim == 2) {
+      st.angular_momentum_kg_m2_s = m.inertia_kg_m2 * w;
+    } else {
+      const Mat<3> R = body.rotation();
+      st.angular_momentum_kg_m2_s = R * m.inertia_kg_m2 * R.transpose() * w;
+    }
+    body.set_state(st);
+  }
   /// A spring-damper on rigid body r (RigidBody::Spring; its anchor the body's current centre when
   /// `anchor_at_centre`). The solid's step then follows the spring (RigidBody::spring_stable_dt).
   void set_rigid_spring(std::size_t r, typename RigidBody<Dim>::Spring spring, bool anchor_at_centre = true) {

@@ -184,3 +184,72 @@ motion = "fixed"
 
 }  // namespace
 }  // namespace mpsfsi
+
+#include "run/model_setup.hpp"
+
+namespace mpsfsi {
+namespace {
+
+// rigid_mass_kg / rigid_inertia_kg_m2: a hollow body modelled as a solid block (seed 003's
+// container). The body has the given mass, its inertia scaled by the mass ratio (or the given one);
+// on a spring it oscillates at sqrt(k / M_given); its energy (kinetic, gravity, spring) is the
+// body's: constant to the integrator's O(h^2).
+TEST(BuildParticles, RigidBodyTakesTheGivenMassAndInertia) {
+  const std::string scene = R"(
+[simulation]
+name = "given_mass"
+dimension = 2
+particle_spacing_m = 0.01
+end_time_s = 0.1
+gravity_m_s2 = [0.0, -9.81]
+[domain]
+min_m = [-0.5, -0.5]
+max_m = [0.5, 0.5]
+[material.block]
+youngs_modulus_pa = 1.0e9
+poisson_ratio = 0.3
+density_kg_m3 = 1000.0
+[[body]]
+name = "box"
+kind = "solid"
+shape = "box"
+min_m = [0.0, 0.0]
+max_m = [0.1, 0.05]
+material = "block"
+motion = "rigid"
+rigid_mass_kg = 0.5
+spring_axis = [0.0, 1.0]
+spring_stiffness_n_m = 2000.0
+)";
+  for (const bool inertia_given : {false, true}) {
+    const Scene s = parse_scene_string(scene, "g.toml", inertia_given ? std::vector<std::string>{"body.0.rigid_inertia_kg_m2=[0.01, 0.0]"} : std::vector<std::string>{});
+    ParticleSystem<2> ps;
+    build_particles<2>(s, ps);
+    auto solid = make_solid<2>(s, ps);
+    const auto& mp = solid->rigid_bodies().at(0).mass_properties();
+    EXPECT_NEAR(mp.mass_kg, 0.5, 1e-15);
+    const Real particles_mass = 1000.0 * 0.1 * 0.05;  // 5 kg/m
+    const Real I_particles = particles_mass * (0.1 * 0.1 + 0.05 * 0.05) / 12;
+    EXPECT_NEAR(mp.inertia_kg_m2, inertia_given ? 0.01 : I_particles * 0.5 / particles_mass, 1e-15);
+    // on the spring, under gravity: it oscillates about the sag M g / k at sqrt(k / M)
+    const Real w = std::sqrt(2000.0 / 0.5), h = 0.02 / w;
+    const Real E0 = solid->totals().mechanical_energy_j();
+    const Real y0 = solid->rigid_bodies()[0].state().centre_m.y();
+    Real lowest = 0;
+    int first_turn = -1;
+    Real prev_v = 0;
+    for (int k = 0; k < static_cast<int>(1.2 * std::numbers::pi / w / h); ++k) {
+      solid->advance_substeps(1, h);
+      const Real v = solid->rigid_bodies()[0].state().velocity_m_s.y();
+      lowest = std::min(lowest, solid->rigid_bodies()[0].state().centre_m.y() - y0);
+      if (first_turn < 0 && prev_v < 0 && v >= 0) first_turn = k;
+      prev_v = v;
+    }
+    EXPECT_NEAR(lowest, -2 * 0.5 * 9.81 / 2000.0, 1e-3 * 2 * 0.5 * 9.81 / 2000.0);  // twice the sag, released at rest
+    EXPECT_NEAR((first_turn + 1) * h, std::numbers::pi / w, 2 * h);  // half a period
+    EXPECT_NEAR(solid->totals().mechanical_energy_j(), E0, 1e-3 * 0.5 * 9.81 * 9.81 * 0.5 / 2000.0);
+  }
+}
+
+}  // namespace
+}  // namespace mpsfsi

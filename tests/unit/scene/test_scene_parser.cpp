@@ -385,7 +385,7 @@ TEST(SceneSchema, QuantityKeysCarryTheirUnitInTheName) {
   const std::vector<std::pair<std::string, std::string>> suffix = {
       {"m", "_m"}, {"s", "_s"}, {"m/s", "_m_s"}, {"m/s^2", "_m_s2"}, {"kg/m^3", "_kg_m3"},
       {"Pa", "_pa"}, {"1/Pa", "_1_pa"}, {"m^2/s", "_m2_s"}, {"l0", "_l0"},
-      {"N", "_n"}, {"1/s", "_1_s"}, {"deg", "_deg"}, {"N/m", "_n_m"}, {"N s/m", "_n_s_m"}, {"N m/rad", "_n_m_rad"}, {"N m s/rad", "_n_m_s_rad"}};
+      {"N", "_n"}, {"1/s", "_1_s"}, {"deg", "_deg"}, {"N/m", "_n_m"}, {"N s/m", "_n_s_m"}, {"N m/rad", "_n_m_rad"}, {"N m s/rad", "_n_m_s_rad"}, {"kg m^2", "_kg_m2"}, {"kg", "_kg"}};
   auto check = [&](const auto& table) {
     for (const auto& k : table.keys) {
       if (k.unit.empty()) continue;
