@@ -380,6 +380,7 @@ void ElasticSolid<Dim>::build_contact_participants() {
       p.material = contact_material_of_body_[static_cast<std::size_t>(body[i])];
       p.group = Contact::kKinematic;
       p.normal = normals[k];
+      p.moves = false;  // wall particles stay where they are
       parts.push_back(p);
       contact_local_.push_back(-1);
     }

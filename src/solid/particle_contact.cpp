@@ -34,6 +34,9 @@ void ParticleContact<Dim>::set_participants(std::vector<Participant> p) {
     if (q.material < 0 || static_cast<std::size_t>(q.material) >= materials_.size())
       throw std::invalid_argument("contact: a participant has no material");
   parts_ = std::move(p);
+  moving_.clear();
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    if (parts_[k].moves) moving_.push_back(static_cast<std::uint32_t>(k));
   have_pairs_ = false;
 }
 
@@ -74,9 +77,9 @@ template <int Dim>
 bool ParticleContact<Dim>::needs_rebuild(std::span<const VecD> x) const {
   if (!have_pairs_) return true;
   const Real lim2 = 0.25 * skin_ * skin_;
-  const Real worst = reduce_max(0, static_cast<Index>(parts_.size()), [&](Index k) {
-    const Participant& p = parts_[static_cast<std::size_t>(k)];
-    return (x[p.index] - built_at_[static_cast<std::size_t>(k)]).squaredNorm();
+  const Real worst = reduce_max(0, static_cast<Index>(moving_.size()), [&](Index m) {
+    const std::uint32_t k = moving_[m];
+    return (x[parts_[k].index] - built_at_[k]).squaredNorm();
   }, 0.0);
   return worst > lim2;
 }

@@ -53,6 +53,7 @@ class ParticleContact {
     Real mass_kg = 0;         ///< the particle's mass (elastic and rigid particles)
     VecD normal = VecD::Zero();  ///< outward surface normal in the reference frame (zero: none)
     int material = 0;         ///< index into the materials
+    bool moves = true;        ///< false for a wall particle (it never moves: not watched for the rebuild)
   };
   /// A rigid body's pose and mass for the evaluation.
   struct Frame {
@@ -136,6 +137,7 @@ class ParticleContact {
   std::vector<Participant> parts_;
   std::vector<Pair> pairs_;
   std::vector<VecD> built_at_;  ///< participants' positions when pairs_ was built
+  std::vector<std::uint32_t> moving_;  ///< the participants that can move (watched for the rebuild)
   bool have_pairs_ = false;
   std::vector<History> history_;  ///< sorted by (id_a, id_b)
   std::int64_t builds_ = 0;
