@@ -97,6 +97,7 @@ void ElasticSolid<Dim>::build_local_data() {
   M_.assign(n, MatD::Zero());
   internal_force_.assign(n, VecD::Zero());
   contact_force_.assign(n, VecD::Zero());
+  contact_torque_.assign(n, RigidBody<Dim>::zero_angular());
   contact_scratch_old_.assign(n, VecD::Zero());
   contact_dx_.assign(n, VecD::Zero());
   const auto body = ps_[ps_.body];
@@ -236,9 +237,9 @@ void ElasticSolid<Dim>::kick_rigid_bodies(Real dt) {
       r.template head<Dim>() = f;
       // the contact's torque about the particle's centre (particle_contact.hpp) is added as it is
       if constexpr (Dim == 2) {
-        r[Dim] = RigidBody<Dim>::cross(x[i] - c, f) + (contact_ ? contact_torque_[k] : 0.0);
+        r[Dim] = RigidBody<Dim>::cross(x[i] - c, f) + contact_torque_[k];
       } else {
-        r.template tail<3>() = RigidBody<Dim>::cross(x[i] - c, f) + (contact_ ? contact_torque_[k] : Vec<3>::Zero());
+        r.template tail<3>() = RigidBody<Dim>::cross(x[i] - c, f) + contact_torque_[k];
       }
       return r;
     });
@@ -391,33 +392,25 @@ void ElasticSolid<Dim>::build_contact_participants() {
 template <int Dim>
 void ElasticSolid<Dim>::compute_contact_forces(Real history_dt) {
   if (!contact_) return;
-  std::vector<typename ParticleContact<Dim>::Frame> frames(rigid_.size());
-  for (std::size_t r = 0; r < rigid_.size(); ++r) frames[r] = {rigid_[r].rotation(), rigid_[r].mass_properties().mass_kg};
-  contact_totals_ = contact_->evaluate(ps_[ps_.position], ps_[ps_.velocity], frames, history_dt, contact_scratch_,
-                                       contact_torque_scratch_);
+  contact_frames_.resize(rigid_.size());
+  for (std::size_t r = 0; r < rigid_.size(); ++r)
+    contact_frames_[r] = {rigid_[r].rotation(), rigid_[r].mass_properties().mass_kg};
+  contact_totals_ = contact_->evaluate(ps_[ps_.position], ps_[ps_.velocity], contact_frames_, history_dt,
+                                       contact_scratch_, contact_torque_scratch_);
   std::fill(contact_force_.begin(), contact_force_.end(), VecD::Zero());
-  contact_torque_.assign(contact_force_.size(), RigidBody<Dim>::zero_angular());
+  std::fill(contact_torque_.begin(), contact_torque_.end(), RigidBody<Dim>::zero_angular());
+  contact_body_torque_.assign(rigid_.size(), RigidBody<Dim>::zero_angular());
   const auto con = ps_[constraint_];
   const Index b = ref_.solid.begin;
-  for (std::size_t k = 0; k < contact_local_.size(); ++k) {
+  for (std::size_t k = 0; k < contact_local_.size(); ++k) {  // the participants only, in a fixed order
     const std::ptrdiff_t l = contact_local_[k];
-    if (l < 0 || !moves_freely(con[b + static_cast<Index>(l)])) continue;
+    if (l < 0) continue;
+    const std::uint8_t c = con[b + static_cast<Index>(l)];
+    if (!moves_freely(c)) continue;
     contact_force_[static_cast<std::size_t>(l)] = contact_scratch_[k];
     contact_torque_[static_cast<std::size_t>(l)] = contact_torque_scratch_[k];  // used by rigid bodies only
+    if (c != 0) contact_body_torque_[static_cast<std::size_t>(constraint_sets_[c - 1].rigid)] += contact_torque_scratch_[k];
   }
-}
-
-template <int Dim>
-std::vector<typename ElasticSolid<Dim>::Spin> ElasticSolid<Dim>::contact_body_torques() const {
-  std::vector<Spin> T(rigid_.size(), RigidBody<Dim>::zero_angular());
-  const auto con = ps_[constraint_];
-  const Index b = ref_.solid.begin;
-  for (Index k = 0; k < ref_.size(); ++k) {  // serial: few bodies, a fixed order
-    const std::uint8_t c = con[b + k];
-    if (c != 0 && constraint_sets_[c - 1].type == SolidConstraint::Rigid)
-      T[static_cast<std::size_t>(constraint_sets_[c - 1].rigid)] += contact_torque_[k];
-  }
-  return T;
 }
 
 template <int Dim>
@@ -524,7 +517,6 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
   // positions or external forces changed between calls are always seen.
   compute_internal_forces();
   compute_contact_forces(0);
-  if (contact_) contact_body_torque_old_ = contact_body_torques();
   const Index N = ref_.size();
   const Index b = ref_.solid.begin;
   auto x = ps_[ps_.position];
@@ -604,22 +596,21 @@ SolidStepStats ElasticSolid<Dim>::advance_substeps(int n, Real h) {
     compute_internal_forces();
     if (contact_) {  // the contact at x^{n+1}; its work over the sub-step by the trapezoidal rule
       std::swap(contact_force_, contact_scratch_old_);
+      const std::vector<Spin> torque_before = contact_body_torque_;
       compute_contact_forces(h);
       contact_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {
         return moves_freely(con[b + k]) ? 0.5 * (contact_force_[k] + contact_scratch_old_[k]).dot(contact_dx_[k]) : 0.0;
       });
       // the torques' work on the rigid bodies: (T^n + T^{n+1}) / 2 . (the rotation over the sub-step)
-      const std::vector<Spin> now = contact_body_torques();
       for (std::size_t r = 0; r < rigid_.size(); ++r) {
+        const Spin T = 0.5 * (contact_body_torque_[r] + torque_before[r]);
         if constexpr (Dim == 2) {
-          contact_work_j_ += 0.5 * (now[r] + contact_body_torque_old_[r]) * (rigid_[r].state().orientation - turned_from[r]);
+          contact_work_j_ += T * (rigid_[r].state().orientation - turned_from[r]);
         } else {
-          const Eigen::Quaternion<Real> dq = rigid_[r].state().orientation * turned_from[r].conjugate();
-          const Eigen::AngleAxis<Real> aa(dq);
-          contact_work_j_ += 0.5 * (now[r] + contact_body_torque_old_[r]).dot(aa.angle() * aa.axis());
+          const Eigen::AngleAxis<Real> aa(Eigen::Quaternion<Real>(rigid_[r].state().orientation * turned_from[r].conjugate()));
+          contact_work_j_ += T.dot(aa.angle() * aa.axis());
         }
       }
-      contact_body_torque_old_ = now;
     }
     if (prescribed)
       constraint_work_j_ += reduce_sum<Real>(0, N, 0.0, [&](Index k) {

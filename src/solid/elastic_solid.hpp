@@ -283,8 +283,6 @@ class ElasticSolid {
   /// contact_force_[k] of every solid particle at the current x, v (zero without contact);
   /// history_dt as ParticleContact::evaluate.
   void compute_contact_forces(Real history_dt);
-  /// The sum of the contact torques (about the particles' centres) on each rigid body.
-  [[nodiscard]] std::vector<Spin> contact_body_torques() const;
   /// The participants of the contact from the current particle order.
   void build_contact_participants();
   [[nodiscard]] bool all_constrained() const;
@@ -330,7 +328,8 @@ class ElasticSolid {
   std::vector<VecD> contact_force_, contact_dx_;  ///< per local solid particle
   std::vector<VecD> contact_scratch_, contact_scratch_old_;
   std::vector<Spin> contact_torque_, contact_torque_scratch_;  ///< per local solid particle; per participant
-  std::vector<Spin> contact_body_torque_old_;  ///< per rigid body, the sum of the last evaluation before this one
+  std::vector<Spin> contact_body_torque_;  ///< per rigid body, the sum of its particles' contact torques
+  std::vector<typename ParticleContact<Dim>::Frame> contact_frames_;  ///< the rigid bodies' poses (scratch)
   Real contact_work_j_ = 0;
   typename ParticleContact<Dim>::Totals contact_totals_;
 };

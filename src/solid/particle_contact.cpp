@@ -12,11 +12,6 @@
 
 namespace mpsfsi {
 
-namespace {
-Real cross(const Vec<2>& r, const Vec<2>& f) { return r.x() * f.y() - r.y() * f.x(); }
-Vec<3> cross(const Vec<3>& r, const Vec<3>& f) { return r.cross(f); }
-}  // namespace
-
 template <int Dim>
 ParticleContact<Dim>::ParticleContact(ContactParams params, std::vector<ContactMaterial> materials, Real l0)
     : params_(params), materials_(std::move(materials)), l0_(l0), reach_(std::sqrt(1 + (Dim - 1) * kContactPatchReach * kContactPatchReach) * l0), skin_(0.3 * l0) {
@@ -117,6 +112,7 @@ typename ParticleContact<Dim>::Geometry ParticleContact<Dim>::geometry(const Par
   Geometry g;
   const VecD r = periodic_.any() ? periodic_.minimum_image<Dim>(VecD(xa - xb)) : VecD(xa - xb);  // from b to a
   const Real d = r.norm();
+  g.separation = r;
   if (!(d > 0) || d >= reach_ + skin_) return g;
   auto world = [&](const Participant& p, MatD& R) {
     R = p.frame >= 0 ? frames[static_cast<std::size_t>(p.frame)].rotation : MatD::Identity();
@@ -255,9 +251,9 @@ typename ParticleContact<Dim>::Totals ParticleContact<Dim>::evaluate(std::span<c
     force[pairs_[p].a] += F;
     force[pairs_[p].b] -= F;
     // the plane side takes its force at the other particle's centre
-    const VecD r = periodic_.any() ? periodic_.minimum_image<Dim>(VecD(x[a.index] - x[b.index])) : VecD(x[a.index] - x[b.index]);
-    if (g.plane == 2) torque[pairs_[p].b] += cross(r, VecD(-F));
-    if (g.plane == 1) torque[pairs_[p].a] += cross(VecD(-r), F);
+    const VecD& r = g.separation;
+    if (g.plane == 2) torque[pairs_[p].b] += RigidBody<Dim>::cross(r, VecD(-F));
+    if (g.plane == 1) torque[pairs_[p].a] += RigidBody<Dim>::cross(VecD(-r), F);
     tot.elastic_energy_j += f.elastic_energy_j;
     ++tot.touching_pairs;
     if (f.slipping) ++tot.slipping_pairs;

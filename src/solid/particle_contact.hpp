@@ -23,9 +23,9 @@
 #include "core/periodic_axes.hpp"
 #include "core/types.hpp"
 #include "solid/contact_law.hpp"
+#include "solid/rigid_body.hpp"
 
 #include <cstdint>
-#include <type_traits>
 #include <limits>
 #include <span>
 #include <utility>
@@ -39,7 +39,7 @@ class ParticleContact {
   using VecD = Vec<Dim>;
   using MatD = Mat<Dim>;
   /// A torque: about z in 2D (a scalar), a vector in 3D.
-  using Angular = std::conditional_t<Dim == 2, Real, Vec<3>>;
+  using Angular = typename RigidBody<Dim>::Angular;
   static constexpr std::int64_t kKinematic = -1;  ///< group of walls, clamped and prescribed particles
 
   struct Participant {
@@ -118,6 +118,7 @@ class ParticleContact {
     Real radius_m = 0;   ///< R*
     VecD normal = VecD::Zero();  ///< from b to a
     VecD weight_gradient = VecD::Zero();  ///< d phi / d(x_a - x_b) [1/m]
+    VecD separation = VecD::Zero();       ///< x_a - x_b (the nearest image)
     int plane = 0;       ///< the plane side: 1 a, 2 b, 0 none (sphere)
   };
   void build_pairs(std::span<const VecD> x);

@@ -208,27 +208,14 @@ class RigidBody {
       state_.angular_momentum_kg_m2_s = zero_angular();
     } else if (j.type == Joint::Type::Hinge) {
       // the rate that keeps the angular momentum about the pivot's axis: a . (L + M (c - P) x V) / I_P
-      const Angular Lp = state_.angular_momentum_kg_m2_s +
-                         mass_.mass_kg * cross(state_.centre_m - joint_.point_m, state_.velocity_m_s);
-      Real La = 0;
-      if constexpr (Dim == 2) {
-        La = Lp;
-      } else {
-        La = joint_.axis.dot(Lp);
-      }
-      set_hinge_rate(La / hinge_inertia());
+      set_hinge_rate(along_hinge(state_.angular_momentum_kg_m2_s +
+                                 mass_.mass_kg * cross(state_.centre_m - joint_.point_m, state_.velocity_m_s)) /
+                     hinge_inertia());
     }
   }
   [[nodiscard]] const Joint& joint() const { return joint_; }
   /// Hinge: phi' = a . omega [rad/s].
-  [[nodiscard]] Real hinge_rate() const {
-    const Angular w = angular_velocity();
-    if constexpr (Dim == 2) {
-      return w;
-    } else {
-      return joint_.axis.dot(w);
-    }
-  }
+  [[nodiscard]] Real hinge_rate() const { return along_hinge(angular_velocity()); }
   /// Hinge: I_P about the axis [kg m^2; 2D: per metre] (constant: the body turns about that axis).
   [[nodiscard]] Real hinge_inertia() const {
     const VecD d = state_.centre_m - joint_.point_m;
@@ -312,14 +299,8 @@ class RigidBody {
     }
     if (joint_.type == Joint::Type::Hinge) {  // about the pivot: the torque of F through c - P added
       const Real w0 = hinge_rate();
-      const Angular Tp = torque_n_m + cross(state_.centre_m - joint_.point_m, force_n);
-      Real Ta = 0;
-      if constexpr (Dim == 2) {
-        Ta = Tp;
-      } else {
-        Ta = joint_.axis.dot(Tp);
-      }
-      Ta -= joint_.stiffness_n_m_rad * state_.joint_angle_rad + joint_.damping_n_m_s_rad * w0;
+      const Real Ta = along_hinge(torque_n_m + cross(state_.centre_m - joint_.point_m, force_n)) -
+                      (joint_.stiffness_n_m_rad * state_.joint_angle_rad + joint_.damping_n_m_s_rad * w0);
       const Real w1 = w0 + dt * Ta / hinge_inertia();
       if (joint_.damping_n_m_s_rad > 0) state_.damper_work_j -= joint_.damping_n_m_s_rad * w0 * dt * 0.5 * (w0 + w1);
       set_hinge_rate(w1);
@@ -455,6 +436,14 @@ class RigidBody {
     return r;
   }
 
+  /// The component of an angular quantity along the hinge's axis (2D: the scalar itself).
+  [[nodiscard]] Real along_hinge(const Angular& u) const {
+    if constexpr (Dim == 2) {
+      return u;
+    } else {
+      return joint_.axis.dot(u);
+    }
+  }
   /// The slider's axis in the dimension.
   [[nodiscard]] VecD slider_axis() const { return joint_.axis.template head<Dim>().normalized(); }
   /// Hinge: the state of the rate phi' = w: omega = w a, L = I_w omega, V = omega x (c - P).

@@ -54,6 +54,14 @@ std::unique_ptr<ElasticSolid<Dim>> make_solid(ParticleSystem<Dim>& ps, Real l0, 
   return s;
 }
 
+/// Times of the upward zero crossings of x(t) (linear between samples).
+inline std::vector<Real> upward_crossings(const std::vector<Real>& t, const std::vector<Real>& x) {
+  std::vector<Real> ups;
+  for (std::size_t n = 1; n < x.size(); ++n)
+    if (x[n - 1] < 0 && x[n] >= 0) ups.push_back(t[n - 1] + (0 - x[n - 1]) / (x[n] - x[n - 1]) * (t[n] - t[n - 1]));
+  return ups;
+}
+
 /// Random rotation matrix (2D: angle; 3D: axis-angle).
 template <int Dim>
 Mat<Dim> random_rotation(std::mt19937& rng, Real max_angle = 3.0) {

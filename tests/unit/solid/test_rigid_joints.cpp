@@ -19,13 +19,7 @@ namespace mpsfsi {
 namespace {
 
 const auto kAll = [](const auto&, std::int32_t) { return true; };
-
-std::vector<Real> upward_crossings(const std::vector<Real>& t, const std::vector<Real>& x) {
-  std::vector<Real> ups;
-  for (std::size_t n = 1; n < x.size(); ++n)
-    if (x[n - 1] < 0 && x[n] >= 0) ups.push_back(t[n - 1] + (0 - x[n - 1]) / (x[n] - x[n - 1]) * (t[n] - t[n - 1]));
-  return ups;
-}
+using test::upward_crossings;
 
 /// Max over the solid particles of | |x_i - P| - |X_i - P| |: 0 while the body turns about P.
 template <int Dim>
